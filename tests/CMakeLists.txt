@@ -1,0 +1,25 @@
+# swarmbot's tests. Each folder registers its own tests with a CTest label:
+# unit, integration, hil, package, cross, fuzz, bench.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One Catch2 main, compiled once and linked into every test binary.
+add_library(swarmbot_catch_main OBJECT catch_main.cpp)
+target_link_libraries(swarmbot_catch_main PUBLIC Catch2::Catch2)
+
+# swarmbot_catch_test(<name> LABEL <label> SOURCES <src>... [LIBS <lib>...])
+# A Catch2 test binary; every TEST_CASE becomes a CTest test carrying <label>.
+function(swarmbot_catch_test name)
+  cmake_parse_arguments(arg "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE swarmbot_catch_main swarmbot::core ${arg_LIBS})
+  swarmbot_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${arg_LABEL})
+endfunction()
+
+foreach(dir IN ITEMS unit mock socketcan integration package cross bench hil fuzz)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+swarmbot_catch_test(test_core LABEL unit SOURCES test_hal.cpp test_proximity.cpp)
