@@ -1,1 +1,1 @@
-swarmbot_catch_test(test_core LABEL unit SOURCES test_hal.cpp test_proximity.cpp)
+swarmbot_catch_test(test_core LABEL unit SOURCES test_hal.cpp test_proximity.cpp test_random.cpp)
