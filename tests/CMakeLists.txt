@@ -18,7 +18,7 @@ function(swarmbot_catch_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${arg_LABEL})
 endfunction()
 
-foreach(dir IN ITEMS unit mock socketcan integration package cross bench hil fuzz)
+foreach(dir IN ITEMS unit headers firmware mock socketcan integration package cross bench hil fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
