@@ -1,1 +1,11 @@
-swarmbot_catch_test(test_core LABEL unit SOURCES test_hal.cpp test_proximity.cpp test_random.cpp)
+swarmbot_catch_test(test_core LABEL unit SOURCES test_hal.cpp test_proximity.cpp test_random.cpp test_hsm.cpp)
+
+# Compile-time guarantees: these sources must fail to compile, with the engine's message.
+foreach(case IN ITEMS undeclared_target undeclared_edge)
+  add_executable(compile_fail_${case} EXCLUDE_FROM_ALL compile_fail/${case}.cpp)
+  target_link_libraries(compile_fail_${case} PRIVATE swarmbot::core)
+  add_test(NAME compile_fail:${case}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_fail_${case})
+  set_tests_properties(compile_fail:${case} PROPERTIES LABELS unit WILL_FAIL FALSE
+                       PASS_REGULAR_EXPRESSION "hsm: transition (target is not a state of this machine|is not declared)")
+endforeach()

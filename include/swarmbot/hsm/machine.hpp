@@ -1,0 +1,391 @@
+#pragma once
+// A generic hierarchical state machine: states are types, a machine is an instance.
+//
+// A state is a plain struct (it may hold data; each machine owns one object of each state):
+//
+//   struct Heating {
+//       static constexpr const char* name = "Heating";          // required: diagrams and logs
+//       using transitions = hsm::transitions<Idle, Heating>;    // optional: the declared edges
+//       template <class Control> void enter(Ctx& ctx, Control& ctl);   // optional
+//       template <class Control> void update(Ctx& ctx, Control& ctl);  // optional
+//       void exit(Ctx& ctx);                                           // optional
+//   };
+//
+// Inside enter/update a state requests a transition with `ctl.template transit<Idle>()`.
+// Two compile-time checks guard every request: the target must be a state of this machine,
+// and it must be listed in the requesting state's `transitions`, so the printed diagram
+// (diagram.hpp) is exactly the set of transitions the code can take. `Control::has<S>` tells a
+// state whether S exists in this machine, so one state type can serve several machines (a
+// transition to a state that a configuration leaves out is skipped with `if constexpr`).
+//
+// Semantics
+// - update(ctx) runs the update of every state on the active path, outermost first. When one
+//   of them requests a transition, the inner ones are skipped, and the transition runs after
+//   the update returns.
+// - A transition from the active leaf L to target T exits states innermost first up to the
+//   lowest common ancestor of L and T, then enters states outermost first down to T and on
+//   through initial children to a leaf. Transitions are external: a transition to the active
+//   leaf itself or to one of its ancestors exits and re-enters that state (a self-transition
+//   re-enters the state, running exit then enter).
+// - A transition requested in an entry action is taken after the entry chain that was running
+//   has reached its leaf (so every entered state is entered completely); if several entry
+//   actions of one chain request, the last request wins. One update() (or start, enter_fault,
+//   clear_fault) takes at most `max_transition_chain` transitions; past that the machine stays
+//   in the state it reached
+//   and `transition_chain_overflowed()` becomes true (a bug in the states, never a hang).
+//   Requests made in exit actions are not possible (exit gets no Control).
+// - Fault escape: enter_fault(ctx) leaves any state for the designated Fault state (a leaf at
+//   the top level); clear_fault(ctx) returns to the designated Resume state, or with
+//   `hsm::history` to the leaf that was active when the fault came. While in fault, update()
+//   runs only the Fault state's update.
+// - Nothing allocates, throws, or uses RTTI or virtual dispatch.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+#include "swarmbot/hsm/recorder.hpp"
+#include "swarmbot/hsm/tree.hpp"
+#include "swarmbot/hsm/type_list.hpp"
+
+namespace swarmbot::hsm {
+
+template <class... Targets>
+using transitions = type_list<Targets...>;
+
+// Tag for the Resume parameter: return to the leaf that was active when the fault came.
+struct history {};
+// Tag for the Fault parameter: this machine has no fault state.
+struct no_fault {};
+
+namespace detail {
+template <class S>
+struct declared_transitions {
+    using type = type_list<>;
+};
+template <class S>
+    requires requires { typename S::transitions; }
+struct declared_transitions<S> {
+    using type = typename S::transitions;
+};
+}  // namespace detail
+
+template <class S>
+using declared_transitions_t = typename detail::declared_transitions<S>::type;
+
+template <class Machine, class From>
+class Control;
+
+template <class Context, class Tree, class Initial, class Fault = no_fault, class Resume = history>
+class Machine {
+    using info = tree_info<Tree>;
+
+public:
+    using context_type = Context;
+    using states = typename info::states;
+    static constexpr std::size_t state_count = info::size;
+    static constexpr std::size_t max_transition_chain = 8;
+
+    template <class S>
+    static constexpr bool contains = contains_v<S, states>;
+    template <class S>
+    static constexpr StateId id_of = static_cast<StateId>(index_of_v<S, states>);
+
+    static constexpr bool has_fault = !std::is_same_v<Fault, no_fault>;
+
+    static_assert(contains<Initial>, "hsm: the initial state is not a state of this machine");
+
+    // ---- compile-time introspection ----
+    static constexpr StateId parent(StateId s) { return info::tables.parent[s]; }
+    static constexpr StateId initial_child(StateId s) { return info::tables.initial_child[s]; }
+    static constexpr bool is_leaf(StateId s) { return info::tables.initial_child[s] == no_state; }
+    static constexpr std::uint8_t depth(StateId s) { return info::tables.depth[s]; }
+    static constexpr const char* state_name(StateId s) { return names_[s]; }
+    static constexpr StateId initial_state() { return id_of<Initial>; }
+    static constexpr StateId fault_state() {
+        if constexpr (has_fault) {
+            return id_of<Fault>;
+        } else {
+            return no_state;
+        }
+    }
+
+    // ---- lifecycle ----
+    Machine() = default;
+
+    // Enter the initial state (and its initial descendants).
+    void start(Context& ctx) { start_at(ctx, id_of<Initial>); }
+    // Test hook and configuration point: enter the machine directly in state S.
+    template <class S>
+    void start(Context& ctx) {
+        static_assert(contains<S>, "hsm: start state is not a state of this machine");
+        start_at(ctx, id_of<S>);
+    }
+
+    void update(Context& ctx) {
+        if (active_ == no_state) return;
+        if (in_fault_) {
+            if constexpr (has_fault) update_one<id_of<Fault>>(ctx);
+        } else {
+            visit(active_, [&]<std::size_t I>() { update_path<I>(ctx); });
+        }
+        settle(ctx);
+    }
+
+    void enter_fault(Context& ctx) {
+        static_assert(has_fault, "hsm: this machine has no fault state");
+        if constexpr (has_fault) {
+            static_assert(info::tables.parent[id_of<Fault>] == no_state && info::tables.initial_child[id_of<Fault>] == no_state,
+                          "hsm: the fault state must be a top-level leaf");
+            if (in_fault_ || active_ == no_state) return;
+            saved_ = active_;
+            in_fault_ = true;
+            go(ctx, id_of<Fault>);
+            settle(ctx);
+        }
+    }
+
+    void clear_fault(Context& ctx) {
+        if constexpr (has_fault) {
+            if (!in_fault_) return;
+            in_fault_ = false;
+            StateId target = saved_;
+            if constexpr (!std::is_same_v<Resume, history>) target = id_of<Resume>;
+            go(ctx, target);
+            settle(ctx);
+        }
+    }
+
+    // ---- queries ----
+    // True if S is the active leaf or one of its ancestors.
+    template <class S>
+    bool is() const {
+        static_assert(contains<S>, "hsm: is<S>() with a state that is not in this machine");
+        for (StateId s = active_; s != no_state; s = parent(s)) {
+            if (s == id_of<S>) return true;
+        }
+        return false;
+    }
+    StateId active() const { return active_; }
+    const char* active_name() const { return active_ == no_state ? "(not started)" : names_[active_]; }
+    bool in_fault() const { return in_fault_; }
+    bool transition_chain_overflowed() const { return overflowed_; }
+
+    // The state objects (their data), e.g. for memory shared across states or for tests.
+    template <class S>
+    S& state() {
+        return std::get<index_of_v<S, states>>(objects_);
+    }
+    template <class S>
+    const S& state() const {
+        return std::get<index_of_v<S, states>>(objects_);
+    }
+
+    void set_recorder(Recorder* r) { recorder_ = r; }
+
+private:
+    template <class M, class F>
+    friend class Control;
+
+    template <std::size_t I>
+    using state_at = at_t<I, states>;
+
+    static constexpr std::array<const char*, state_count> names_ =
+        []<std::size_t... I>(std::index_sequence<I...>) {
+            return std::array<const char*, state_count>{state_at<I>::name...};
+        }(std::make_index_sequence<state_count>{});
+
+    // Run f.template operator()<I>() for the state whose runtime id is `id`.
+    template <class F>
+    static void visit(StateId id, F&& f) {
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            ((id == I ? (f.template operator()<I>(), true) : false) || ...);
+        }(std::make_index_sequence<state_count>{});
+    }
+
+    template <std::size_t I>
+    void update_path(Context& ctx) {
+        constexpr StateId up = info::tables.parent[I];
+        if constexpr (up != no_state) {
+            update_path<up>(ctx);
+            if (pending_ != no_state) return;
+        }
+        update_one<I>(ctx);
+    }
+
+    template <std::size_t I>
+    void update_one(Context& ctx) {
+        using S = state_at<I>;
+        auto& s = std::get<I>(objects_);
+        if constexpr (requires(Control<Machine, S>& c) { s.update(ctx, c); }) {
+            Control<Machine, S> ctl{*this};
+            s.update(ctx, ctl);
+        }
+    }
+
+    void call_enter(Context& ctx, StateId id) {
+        if (recorder_) recorder_->record(entered(id));
+        visit(id, [&]<std::size_t I>() {
+            using S = state_at<I>;
+            auto& s = std::get<I>(objects_);
+            if constexpr (requires(Control<Machine, S>& c) { s.enter(ctx, c); }) {
+                Control<Machine, S> ctl{*this};
+                s.enter(ctx, ctl);
+            }
+        });
+    }
+
+    void call_exit(Context& ctx, StateId id) {
+        visit(id, [&]<std::size_t I>() {
+            auto& s = std::get<I>(objects_);
+            if constexpr (requires { s.exit(ctx); }) s.exit(ctx);
+        });
+        if (recorder_) recorder_->record(exited(id));
+    }
+
+    static bool is_ancestor_or_self(StateId ancestor, StateId s) {
+        for (; s != no_state; s = parent(s)) {
+            if (s == ancestor) return true;
+        }
+        return false;
+    }
+
+    void start_at(Context& ctx, StateId target) {
+        active_ = no_state;
+        in_fault_ = false;
+        overflowed_ = false;
+        pending_ = no_state;
+        enter_down(ctx, no_state, target);
+        settle(ctx);
+    }
+
+    // Enter every state strictly below `from` on the way to `target`, then the initial chain.
+    void enter_down(Context& ctx, StateId from, StateId target) {
+        std::array<StateId, state_count> path{};
+        std::size_t n = 0;
+        for (StateId s = target; s != from; s = parent(s)) path[n++] = s;
+        StateId leaf_id = target;
+        while (n > 0) call_enter(ctx, path[--n]);
+        while (!is_leaf(leaf_id)) {
+            leaf_id = initial_child(leaf_id);
+            call_enter(ctx, leaf_id);
+        }
+        active_ = leaf_id;
+    }
+
+    // One transition from the active leaf to `target`.
+    void go(Context& ctx, StateId target) {
+        if (recorder_) recorder_->record(transited(active_, target));
+        // Exit up to the lowest common ancestor; external semantics: if target is the active
+        // leaf or one of its ancestors, it is exited too.
+        StateId s = active_;
+        while (s != no_state && (s == target || !is_ancestor_or_self(s, target))) {
+            call_exit(ctx, s);
+            s = parent(s);
+        }
+        active_ = no_state;
+        enter_down(ctx, s, target);
+    }
+
+    // Take pending transitions (requested in update or in entry actions), bounded.
+    void settle(Context& ctx) {
+        std::size_t chain = 0;
+        while (pending_ != no_state) {
+            if (chain++ == max_transition_chain) {
+                pending_ = no_state;
+                overflowed_ = true;
+                return;
+            }
+            StateId target = pending_;
+            pending_ = no_state;
+            go(ctx, target);
+        }
+    }
+
+    as_tuple_t<states> objects_{};
+    StateId active_ = no_state;
+    StateId pending_ = no_state;
+    StateId saved_ = no_state;
+    bool in_fault_ = false;
+    bool overflowed_ = false;
+    Recorder* recorder_ = nullptr;
+};
+
+// What a state sees of its machine while it runs: transition requests, and queries.
+template <class M, class From>
+class Control {
+public:
+    explicit Control(M& machine) : machine_(machine) {}
+
+    template <class To>
+    void transit() {
+        static_assert(M::template contains<To>, "hsm: transition target is not a state of this machine");
+        static_assert(contains_v<To, declared_transitions_t<From>>,
+                      "hsm: transition is not declared in the source state's `transitions` list");
+        machine_.pending_ = M::template id_of<To>;
+    }
+
+    // Whether state S exists in this machine (for states shared between configurations).
+    template <class S>
+    static constexpr bool has = M::template contains<S>;
+
+    template <class S>
+    S& state() {
+        return machine_.template state<S>();
+    }
+    template <class S>
+    bool is() const {
+        return machine_.template is<S>();
+    }
+    bool transition_requested() const { return machine_.pending_ != no_state; }
+
+private:
+    M& machine_;
+};
+
+// ---- declared transitions, as data (for diagrams and tests) ----
+struct Edge {
+    StateId from;
+    StateId to;
+    friend constexpr bool operator==(const Edge&, const Edge&) = default;
+};
+
+namespace detail {
+template <class M, class... Ts>
+constexpr std::size_t count_targets(type_list<Ts...>) {
+    return ((M::template contains<Ts> ? 1 : 0) + ... + 0);
+}
+template <class M, std::size_t... I>
+constexpr std::size_t count_edges(std::index_sequence<I...>) {
+    return (count_targets<M>(declared_transitions_t<at_t<I, typename M::states>>{}) + ... + 0);
+}
+template <class M, std::size_t N, class... Ts>
+constexpr void add_edges(std::array<Edge, N>& out, std::size_t& n, StateId from, type_list<Ts...>) {
+    (void)from;
+    (
+        [&] {
+            if constexpr (M::template contains<Ts>) out[n++] = Edge{from, M::template id_of<Ts>};
+        }(),
+        ...);
+}
+}  // namespace detail
+
+// Number of declared transitions of machine M whose target is in M.
+template <class M>
+inline constexpr std::size_t edge_count = detail::count_edges<M>(std::make_index_sequence<M::state_count>{});
+
+// Every declared transition of machine M whose target is in M, in state order.
+template <class M>
+constexpr std::array<Edge, edge_count<M>> edges() {
+    std::array<Edge, edge_count<M>> out{};
+    std::size_t n = 0;
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+        (detail::add_edges<M>(out, n, static_cast<StateId>(I), declared_transitions_t<at_t<I, typename M::states>>{}), ...);
+    }(std::make_index_sequence<M::state_count>{});
+    return out;
+}
+
+}  // namespace swarmbot::hsm
