@@ -1,0 +1,82 @@
+#pragma once
+// Motor behaviours: small functions that turn a goal into ActuatorCommands.
+// Bearings are in the turret frame; the tracks' own heading relative to the turret
+// (Percepts::turret_angle) is taken into account so the s-bot drives where it means to.
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarmbot/angles.hpp"
+#include "swarmbot/hal.hpp"
+#include "swarmbot/parameters.hpp"
+#include "swarmbot/percepts.hpp"
+#include "swarmbot/random.hpp"
+
+namespace swarmbot::behaviours {
+
+inline void set_leds(ActuatorCommands& cmd, Colour c) { cmd.leds.fill(c); }
+
+// LEDs within 90 degrees of `bearing` get `towards`, the others `away` (Rotate's signal).
+inline void set_led_halves(ActuatorCommands& cmd, float bearing, Colour towards, Colour away) {
+    for (std::size_t i = 0; i < led_count; ++i) {
+        cmd.leds[i] = std::fabs(wrap_angle(led_bearing(i) - bearing)) < pi / 2 ? towards : away;
+    }
+}
+
+inline void stop_tracks(ActuatorCommands& cmd) {
+    cmd.left_track_speed = 0.0f;
+    cmd.right_track_speed = 0.0f;
+}
+
+inline float clamp_speed(float v, const Parameters& prm) {
+    return std::clamp(v, -prm.max_track_speed, prm.max_track_speed);
+}
+
+// A free s-bot keeps its tracks aligned with its turret (gripper forward).
+inline void align_tracks_with_turret(ActuatorCommands& cmd, const Percepts& p, const Parameters& prm) {
+    cmd.turret_rotation_speed = std::clamp(-prm.turret_gain * p.turret_angle, -prm.max_turret_speed, prm.max_turret_speed);
+}
+
+// Differential steering towards `bearing` at forward speed `speed` (m/s).
+inline void head_towards(ActuatorCommands& cmd, const Percepts& p, const Parameters& prm, float bearing, float speed) {
+    const float error = wrap_angle(bearing - p.turret_angle);  // in the tracks' frame
+    if (std::fabs(error) > prm.turn_in_place_bearing) {
+        const float spin = (error > 0.0f ? 1.0f : -1.0f) * 0.5f * speed;
+        cmd.left_track_speed = clamp_speed(-spin, prm);
+        cmd.right_track_speed = clamp_speed(spin, prm);
+        return;
+    }
+    const float turn = prm.turn_gain * error * speed * 0.5f;
+    const float forward = speed * (1.0f - 0.5f * std::fabs(error) / prm.turn_in_place_bearing);
+    cmd.left_track_speed = clamp_speed(forward - turn, prm);
+    cmd.right_track_speed = clamp_speed(forward + turn, prm);
+}
+
+// A connected s-bot's turret is fixed in the swarm-bot: rotate the tracks relative to the
+// turret until they point along `bearing`, and drive while they roughly do.
+inline void steer_tracks_towards(ActuatorCommands& cmd, const Percepts& p, const Parameters& prm, float bearing, float speed) {
+    const float error = wrap_angle(bearing - p.turret_angle);
+    cmd.turret_rotation_speed = std::clamp(prm.turret_gain * error, -prm.max_turret_speed, prm.max_turret_speed);
+    const float alignment = std::cos(error);
+    const float v = alignment > 0.7f ? speed * alignment : 0.0f;
+    cmd.left_track_speed = clamp_speed(v, prm);
+    cmd.right_track_speed = clamp_speed(v, prm);
+}
+
+// Speed of Independent Phototaxis: maximum speed reduced linearly with inclination.
+inline float inclination_limited_speed(const Percepts& p, const Parameters& prm) {
+    const float fraction = 1.0f - prm.speed_reduction_per_degree * rad_to_deg(p.inclination);
+    return prm.max_track_speed * std::max(prm.min_speed_fraction, fraction);
+}
+
+// Random walk: forward at `speed` with a turn rate that changes at random moments.
+struct RandomWalk {
+    float turn = 0.0f;  // -1..1, fraction of speed used as track difference
+    void step(ActuatorCommands& cmd, Random& rng, const Parameters& prm, float speed) {
+        if (rng.chance(prm.random_walk_turn_probability)) turn = rng.uniform(-1.0f, 1.0f);
+        cmd.left_track_speed = clamp_speed(speed * (1.0f - turn), prm);
+        cmd.right_track_speed = clamp_speed(speed * (1.0f + turn), prm);
+    }
+};
+
+}  // namespace swarmbot::behaviours

@@ -1,0 +1,36 @@
+#pragma once
+// What every state sees in one control tick.
+
+#include <cstdint>
+
+#include "swarmbot/hal.hpp"
+#include "swarmbot/parameters.hpp"
+#include "swarmbot/percepts.hpp"
+#include "swarmbot/random.hpp"
+
+namespace swarmbot {
+
+// Memory that outlives a single state.
+struct Memory {
+    // Set when this s-bot stayed Assembly Seed until the timeout: in the connected
+    // coordination strategy it continues as the lead s-bot; otherwise as a follower.
+    bool seeded = false;
+    // Lead s-bot: the remembered hill orientation, as the direction of steepest ascent measured
+    // relative to the bearing of the light (so it stays valid while the swarm-bot rotates).
+    bool hill_remembered = false;
+    float hill_relative_to_light = 0.0f;
+    int retreat_cycles = 0;  // lead: how many retreat-and-rotate cycles it has started
+};
+
+struct ControlContext {
+    const Percepts& percepts;
+    const Parameters& params;
+    ActuatorCommands& command;
+    Random& rng;
+    Memory& memory;
+    std::uint64_t tick;  // control ticks since the controller started
+
+    float time() const { return static_cast<float>(tick) * params.control_period; }
+};
+
+}  // namespace swarmbot

@@ -1,0 +1,126 @@
+#pragma once
+// Connected coordination, follower s-bot extension (Figure 9): every s-bot that did not seed
+// follows the instructions shown by the LEDs of the s-bot it grips (nearer the lead in a
+// linear swarm-bot) and repeats them with its own LEDs, so they travel down the chain. A
+// follower that meets the hill first starts the retreat itself, which travels up the chain.
+//
+// Which LEDs belong to the gripped s-bot: blobs nearer than Parameters::gripped_led_range and
+// within Parameters::gripped_led_sector of the gripper (Percepts' `gripped_*` fields); those
+// on the left of the gripper axis are "front left", on the right "front right".
+
+#include "swarmbot/behaviours.hpp"
+#include "swarmbot/control_context.hpp"
+#include "swarmbot/hsm/machine.hpp"
+#include "swarmbot/states/connected_phototaxis.hpp"
+
+namespace swarmbot {
+
+template <class X> struct FollowerResponsivePhototaxis;
+template <class X> struct FollowerAntiPhototaxis;
+template <class X> struct FollowerRotate;
+
+template <class X>
+struct FollowerSbot {
+    static constexpr const char* name = "Follower s-bot";
+};
+
+namespace coordination {
+// What a follower reads from the gripped s-bot's LEDs in Rotate.
+enum class RotateInstruction : std::uint8_t { none, clockwise, anticlockwise, advance };
+
+inline RotateInstruction read_rotate_instruction(const Percepts& p) {
+    const bool red_left = p.red.gripped_left, red_right = p.red.gripped_right;
+    const bool green_left = p.green.gripped_left, green_right = p.green.gripped_right;
+    if (red_left && green_right && !green_left) return RotateInstruction::clockwise;
+    if (red_right && green_left && !green_right) return RotateInstruction::anticlockwise;
+    if (p.red.gripped_seen && !p.green.gripped_seen) return RotateInstruction::advance;
+    return RotateInstruction::none;
+}
+}  // namespace coordination
+
+// Responsive Phototaxis (red LEDs), follower: collective phototaxis; hill detected or green
+// perceived -> Anti Phototaxis; blue perceived -> Connected Phototaxis.
+template <class X>
+struct FollowerResponsivePhototaxis {
+    static constexpr const char* name = "Responsive Phototaxis";
+    using transitions = hsm::transitions<FollowerAntiPhototaxis<X>, ConnectedPhototaxis<X, FollowerRole>>;
+
+    template <class Control>
+    void update(ControlContext& c, Control& ctl) {
+        const Percepts& p = c.percepts;
+        behaviours::set_leds(c.command, Colour::red);
+        c.command.gripper = GripperCommand::hold;
+        if (p.blue.seen && p.blue.distance < c.params.neighbour_range) {
+            ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
+            return;
+        }
+        if (p.hill_detected || (p.green.seen && p.green.distance < c.params.neighbour_range)) {
+            ctl.template transit<FollowerAntiPhototaxis<X>>();
+            return;
+        }
+        if (p.light_visible) {
+            behaviours::steer_tracks_towards(c.command, p, c.params, p.light_bearing, c.params.max_track_speed);
+        } else {
+            behaviours::stop_tracks(c.command);
+        }
+    }
+};
+
+// Anti Phototaxis (green LEDs), follower: retreat; -> Rotate on seeing red and green LEDs in front.
+template <class X>
+struct FollowerAntiPhototaxis {
+    static constexpr const char* name = "Anti Phototaxis";
+    using transitions = hsm::transitions<FollowerRotate<X>>;
+
+    template <class Control>
+    void update(ControlContext& c, Control& ctl) {
+        const Percepts& p = c.percepts;
+        const Parameters& prm = c.params;
+        behaviours::set_leds(c.command, Colour::green);
+        if (p.red.gripped_seen && p.green.gripped_seen) {
+            ctl.template transit<FollowerRotate<X>>();
+            return;
+        }
+        behaviours::steer_tracks_towards(c.command, p, prm, p.light_bearing + pi, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
+    }
+};
+
+// Rotate (red and green LEDs), follower: red front-left and green front-right -> turn the
+// swarm-bot clockwise by moving left; red front-right and green front-left -> anti-clockwise by
+// moving right; only red in front -> Responsive Phototaxis. Repeats what it sees.
+template <class X>
+struct FollowerRotate {
+    static constexpr const char* name = "Rotate";
+    using transitions = hsm::transitions<FollowerResponsivePhototaxis<X>>;
+
+    coordination::RotateInstruction last = coordination::RotateInstruction::none;  // for tests and logs
+
+    template <class Control>
+    void update(ControlContext& c, Control& ctl) {
+        using coordination::RotateInstruction;
+        const Percepts& p = c.percepts;
+        const Parameters& prm = c.params;
+        last = coordination::read_rotate_instruction(p);
+        const float speed = prm.max_track_speed * prm.rotate_speed_fraction;
+        switch (last) {
+            case RotateInstruction::advance:
+                ctl.template transit<FollowerResponsivePhototaxis<X>>();
+                return;
+            case RotateInstruction::clockwise:  // seen: red left, green right; move left
+                behaviours::set_led_halves(c.command, -pi / 2, Colour::green, Colour::red);
+                behaviours::steer_tracks_towards(c.command, p, prm, pi / 2, speed);
+                return;
+            case RotateInstruction::anticlockwise:  // seen: green left, red right; move right
+                behaviours::set_led_halves(c.command, pi / 2, Colour::green, Colour::red);
+                behaviours::steer_tracks_towards(c.command, p, prm, -pi / 2, speed);
+                return;
+            case RotateInstruction::none:
+                behaviours::set_led_halves(c.command, 0.0f, Colour::red, Colour::green);
+                behaviours::stop_tracks(c.command);
+                c.command.turret_rotation_speed = 0.0f;
+                return;
+        }
+    }
+};
+
+}  // namespace swarmbot

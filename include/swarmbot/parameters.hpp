@@ -1,0 +1,65 @@
+#pragma once
+// Every tunable value of the controller, in one place, with where it comes from.
+// "Seed" marks values given by the study's controller text; the others are our documented
+// modelling choices (the study says its speeds and durations "were chosen by trial and error").
+
+#include "swarmbot/angles.hpp"
+
+namespace swarmbot {
+
+struct Parameters {
+    // ---- timing ----
+    float control_period = 0.1f;  // s; the s-bot's 10 Hz control step (DESIGN.md)
+
+    // ---- motion ----
+    float max_track_speed = 0.15f;       // m/s; of the order of the real s-bot's
+    float turn_gain = 1.5f;              // track-speed difference per rad of bearing error (fraction of max)
+    float turn_in_place_bearing = deg_to_rad(60.0f);  // beyond this error the s-bot turns on the spot
+    float turret_gain = 3.0f;            // rad/s of turret rotation per rad of error
+    float max_turret_speed = 1.5f;       // rad/s
+    // Independent Phototaxis reduces its maximum speed as a linear function of inclination
+    // (seed): speed = max * max(min_speed_fraction, 1 - speed_reduction_per_degree * inclination_deg).
+    float speed_reduction_per_degree = 0.02f;
+    float min_speed_fraction = 0.3f;
+
+    // ---- perception ----
+    float close_distance = 0.08f;  // m; seed: "within 8cm of a red object" (camera distance to the LED)
+    float front_sector = deg_to_rad(90.0f);  // front-left = (0, +90deg], front-right = [-90deg, 0)
+    float neighbour_range = 0.20f;  // m; LEDs this near belong to s-bots of the same swarm-bot (axis estimate)
+    float gripped_led_range = 0.16f;  // m; a follower's gripped neighbour's LEDs are nearer than this...
+    float gripped_led_sector = deg_to_rad(75.0f);  // ...and within this bearing of the gripper
+    // Danger of toppling: inclination beyond which a lone s-bot retreats (below the mock's lone
+    // tipping angle, above the 10 degree hill a lone s-bot can cross).
+    float topple_danger_inclination = deg_to_rad(14.0f);
+    // A hill is "detected" (connected coordination) beyond this inclination.
+    float hill_detection_inclination = deg_to_rad(6.0f);
+    // Obstacle: any proximity reading above this raw value (about 3 cm from the calibration curve).
+    int obstacle_threshold_raw = 150;
+    float path_half_width = deg_to_rad(50.0f);  // sensors within this of the motion direction look "ahead"
+    float stale_after = 0.35f;  // s; older device data puts the controller in its safe stop
+
+    // ---- Anti Phototaxis (seed: "a set time-period at a reduced speed"; our choices) ----
+    float anti_phototaxis_duration = 6.0f;  // s
+    float anti_phototaxis_speed_fraction = 0.6f;
+
+    // ---- Aggregate ----
+    float seed_probability = 0.04f;  // seed: per time step, when green is close and no red is seen
+    float random_walk_turn_probability = 0.1f;  // per tick, start a new random heading change
+    float approach_speed_fraction = 0.7f;
+
+    // ---- Assembly Seed ----
+    float seed_timeout = 3.0f;  // s; seed: red seen within 3 s of entry -> back to Aggregate
+
+    // ---- Self Assemble ----
+    float grasp_max_distance = 0.09f;           // m; red LED this near in front...
+    float grasp_max_bearing = deg_to_rad(35.0f);  // ...within this of the gripper axis
+    int gripper_settle_ticks = 2;               // ticks to wait for the gripper to report after closing
+    float self_assemble_speed_fraction = 0.5f;  // perceptron outputs are scaled by this times max speed
+
+    // ---- Connected coordination (seed: 20 degree tolerance) ----
+    float orientation_tolerance = deg_to_rad(20.0f);
+    float lead_retreat_duration = 6.0f;  // s; the lead's Anti Phototaxis timeout
+    float rotate_speed_fraction = 0.5f;
+};
+
+}  // namespace swarmbot

@@ -1,0 +1,108 @@
+#pragma once
+// perceive(snapshot, parameters) -> Percepts: a pure function, no allocation.
+
+#include <cmath>
+
+#include "swarmbot/angles.hpp"
+#include "swarmbot/hal.hpp"
+#include "swarmbot/parameters.hpp"
+#include "swarmbot/percepts.hpp"
+#include "swarmbot/proximity.hpp"
+
+namespace swarmbot {
+
+inline constexpr float camera_range = 0.5f;  // m; the omnidirectional camera sees LEDs this far
+
+inline bool Percepts::obstacle_towards(float bearing, float half_width) const {
+    for (std::size_t i = 0; i < proximity_sensor_count; ++i) {
+        if (proximity_over[i] && std::fabs(wrap_angle(proximity_sensor_bearing(i) - bearing)) <= half_width) return true;
+    }
+    return false;
+}
+
+namespace detail {
+inline ColourPercept& percept_for(Percepts& p, Colour c) {
+    switch (c) {
+        case Colour::red: return p.red;
+        case Colour::green: return p.green;
+        default: return p.blue;
+    }
+}
+}  // namespace detail
+
+inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
+    Percepts p;
+
+    // ---- camera: closest blob of each colour, sectors, neighbours ----
+    float sum_x = 0.0f, sum_y = 0.0f;
+    int near_count = 0;
+    const std::size_t count = s.camera.count < max_blobs ? s.camera.count : max_blobs;
+    for (std::size_t i = 0; i < count; ++i) {
+        const Blob& b = s.camera.blobs[i];
+        if (b.colour == Colour::off || !std::isfinite(b.bearing) || !std::isfinite(b.distance) || b.distance < 0.0f) continue;
+        ColourPercept& cp = detail::percept_for(p, b.colour);
+        const float bearing = wrap_angle(b.bearing);
+        if (!cp.seen || b.distance < cp.distance) {
+            cp.seen = true;
+            cp.distance = b.distance;
+            cp.bearing = bearing;
+        }
+        const float closeness = b.distance < camera_range ? 1.0f - b.distance / camera_range : 0.0f;
+        if (bearing > 0.0f && bearing <= params.front_sector) {
+            cp.front_left = true;
+            if (closeness > cp.front_left_closeness) cp.front_left_closeness = closeness;
+        } else if (bearing < 0.0f && bearing >= -params.front_sector) {
+            cp.front_right = true;
+            if (closeness > cp.front_right_closeness) cp.front_right_closeness = closeness;
+        }
+        if (b.distance < params.gripped_led_range && std::fabs(bearing) <= params.gripped_led_sector) {
+            cp.gripped_seen = true;
+            if (bearing > 0.0f) cp.gripped_left = true;
+            if (bearing < 0.0f) cp.gripped_right = true;
+        }
+        if (b.distance < params.neighbour_range) {
+            sum_x += b.distance * std::cos(bearing);
+            sum_y += b.distance * std::sin(bearing);
+            ++near_count;
+        }
+    }
+    for (ColourPercept* cp : {&p.red, &p.green, &p.blue}) cp->close = cp->seen && cp->distance < params.close_distance;
+    if (near_count > 0 && (sum_x != 0.0f || sum_y != 0.0f)) {
+        p.neighbours_seen = true;
+        p.neighbour_bearing = std::atan2(sum_y, sum_x);
+    }
+    p.light_visible = s.camera.light_visible && std::isfinite(s.camera.light_bearing);
+    p.light_bearing = p.light_visible ? wrap_angle(s.camera.light_bearing) : 0.0f;
+
+    // ---- accelerometer: at rest it measures world "up" in the turret frame, so its
+    // horizontal part points uphill and its tilt from z is the inclination ----
+    const Eigen::Vector3f a = s.accelerometer;
+    const float norm = a.norm();
+    if (std::isfinite(norm) && norm > 1e-3f) {
+        const float horizontal = std::hypot(a.x(), a.y());
+        p.inclination = std::atan2(horizontal, a.z());
+        p.uphill_bearing = horizontal > 1e-6f ? std::atan2(a.y(), a.x()) : 0.0f;
+    }
+    p.topple_danger = p.inclination > params.topple_danger_inclination;
+    p.hill_detected = p.inclination > params.hill_detection_inclination;
+
+    // ---- proximity ----
+    float ox = 0.0f, oy = 0.0f;
+    for (std::size_t i = 0; i < proximity_sensor_count; ++i) {
+        const std::uint16_t raw = s.proximity[i];
+        p.proximity[i] = proximity_normalised(raw);
+        p.proximity_over[i] = raw > params.obstacle_threshold_raw;
+        if (p.proximity_over[i]) {
+            p.obstacle = true;
+            ox += p.proximity[i] * std::cos(proximity_sensor_bearing(i));
+            oy += p.proximity[i] * std::sin(proximity_sensor_bearing(i));
+        }
+    }
+    if (p.obstacle) p.obstacle_bearing = std::atan2(oy, ox);
+
+    p.gripper = s.gripper;
+    p.turret_angle = std::isfinite(s.turret_angle) ? wrap_angle(s.turret_angle) : 0.0f;
+    return p;
+}
+
+}  // namespace swarmbot

@@ -1,0 +1,58 @@
+#pragma once
+// What the controller's states reason about: the SensorSnapshot digested into the terms of
+// the study's controller text (red close/far, danger of toppling, obstacle, ...).
+
+#include <array>
+#include <cstddef>
+
+#include "swarmbot/hal.hpp"
+
+namespace swarmbot {
+
+// The closest object of one colour, and where that colour appears in front.
+struct ColourPercept {
+    bool seen = false;
+    float bearing = 0.0f;   // rad, turret frame, of the closest blob of this colour
+    float distance = 0.0f;  // m, to the closest blob
+    bool close = false;     // distance < Parameters::close_distance
+    bool front_left = false;   // a blob of this colour in (0, front_sector]
+    bool front_right = false;  // a blob of this colour in [-front_sector, 0)
+    float front_left_closeness = 0.0f;   // 1 - d / camera range of the nearest front-left blob, 0 if none
+    float front_right_closeness = 0.0f;
+    // The same, restricted to the LEDs of the s-bot this one grips (see Parameters::gripped_led_*).
+    bool gripped_left = false;
+    bool gripped_right = false;
+    bool gripped_seen = false;
+
+    bool far() const { return seen && !close; }
+};
+
+struct Percepts {
+    ColourPercept red{}, green{}, blue{};
+
+    bool light_visible = false;
+    float light_bearing = 0.0f;  // rad, turret frame
+
+    float inclination = 0.0f;      // rad, tilt of the s-bot from horizontal
+    float uphill_bearing = 0.0f;   // rad, turret frame, direction of steepest ascent (valid when inclination > 0)
+    bool topple_danger = false;    // inclination > Parameters::topple_danger_inclination
+    bool hill_detected = false;    // inclination > Parameters::hill_detection_inclination
+
+    std::array<float, proximity_sensor_count> proximity{};  // normalised 0..1 (raw / 8191)
+    std::array<bool, proximity_sensor_count> proximity_over{};  // raw > obstacle threshold
+    bool obstacle = false;           // any proximity reading above the threshold
+    float obstacle_bearing = 0.0f;   // rad, turret frame, reading-weighted direction of obstacles
+
+    // Swarm-bot axis as seen from this s-bot: direction (turret frame) of the centroid of the
+    // nearby LEDs, i.e. towards the neighbouring s-bot(s) of a linear swarm-bot.
+    bool neighbours_seen = false;
+    float neighbour_bearing = 0.0f;
+
+    GripperReading gripper{};
+    float turret_angle = 0.0f;  // rad, tracks relative to turret
+
+    // True when some sensor found an obstacle within Parameters::path_half_width of `bearing`.
+    bool obstacle_towards(float bearing, float half_width) const;
+};
+
+}  // namespace swarmbot

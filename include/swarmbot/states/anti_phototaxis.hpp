@@ -1,0 +1,48 @@
+#pragma once
+#include "swarmbot/behaviours.hpp"
+#include "swarmbot/control_context.hpp"
+#include "swarmbot/hsm/machine.hpp"
+#include "swarmbot/states/forward.hpp"
+
+namespace swarmbot {
+
+// State Anti Phototaxis (green LEDs): retreat from the light (and the hill) at reduced speed
+// for a set time, then -> Aggregate. Pauses, instead of avoiding, while an obstacle is in its
+// path, so as not to collide with s-bots still approaching the hill.
+template <class X>
+struct AntiPhototaxis {
+    static constexpr const char* name = "Anti Phototaxis";
+    using transitions = hsm::transitions<Aggregate<X>>;
+
+    std::uint64_t entered_at = 0;
+    bool paused = false;  // for tests and logs: the last tick paused for an obstacle
+
+    template <class Control>
+    void enter(ControlContext& c, Control&) {
+        entered_at = c.tick;
+        paused = false;
+    }
+
+    template <class Control>
+    void update(ControlContext& c, Control& ctl) {
+        const Percepts& p = c.percepts;
+        const Parameters& prm = c.params;
+        behaviours::set_leds(c.command, Colour::green);
+        if (static_cast<float>(c.tick - entered_at) * prm.control_period >= prm.anti_phototaxis_duration) {
+            ctl.template transit<Aggregate<X>>();
+            return;
+        }
+        behaviours::align_tracks_with_turret(c.command, p, prm);
+        const float away = p.light_visible ? p.light_bearing + pi : 0.0f;
+        // The path is where the tracks drive; turning on the spot towards `away` moves nowhere.
+        const bool turning_on_spot = std::fabs(wrap_angle(away - p.turret_angle)) > prm.turn_in_place_bearing;
+        paused = !turning_on_spot && p.obstacle_towards(p.turret_angle, prm.path_half_width);
+        if (paused) {
+            behaviours::stop_tracks(c.command);
+            return;
+        }
+        behaviours::head_towards(c.command, p, prm, away, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
+    }
+};
+
+}  // namespace swarmbot

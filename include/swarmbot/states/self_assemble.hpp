@@ -1,0 +1,70 @@
+#pragma once
+#include <cmath>
+
+#include "swarmbot/behaviours.hpp"
+#include "swarmbot/control_context.hpp"
+#include "swarmbot/hsm/machine.hpp"
+#include "swarmbot/perceptron.hpp"
+#include "swarmbot/self_assembly_weights.hpp"
+#include "swarmbot/states/forward.hpp"
+
+namespace swarmbot {
+
+// Grasping requirements: something is between the jaws (optical barrier) and a red LED is
+// close in front, within reach of the gripper.
+inline bool grasping_requirements_met(const Percepts& p, const Parameters& prm) {
+    return p.gripper.object_between_jaws && p.red.seen && p.red.distance < prm.grasp_max_distance &&
+           std::fabs(p.red.bearing) < prm.grasp_max_bearing;
+}
+
+// State Self Assemble (green LEDs), Figure 3 (right): the evolved perceptron drives the tracks
+// (o1, o2); when o3 > 0.5 and the grasping requirements are met, close the gripper; connected
+// -> Wait, otherwise open the gripper and carry on.
+template <class X>
+struct SelfAssemble {
+    static constexpr const char* name = "Self Assemble";
+    using transitions = hsm::transitions<Wait<X>>;
+
+    int closing_ticks = -1;  // >= 0 while waiting for the gripper to report after a close
+    int failed_grips = 0;    // for tests and logs
+    const PerceptronWeights* weights = &self_assembly_weights;  // evolution swaps candidates in
+
+    template <class Control>
+    void enter(ControlContext& c, Control&) {
+        closing_ticks = -1;
+        c.command.gripper = GripperCommand::open;
+    }
+
+    template <class Control>
+    void update(ControlContext& c, Control& ctl) {
+        const Percepts& p = c.percepts;
+        const Parameters& prm = c.params;
+        behaviours::set_leds(c.command, Colour::green);
+        behaviours::align_tracks_with_turret(c.command, p, prm);
+        if (closing_ticks >= 0) {
+            behaviours::stop_tracks(c.command);
+            if (p.gripper.connected) {
+                ctl.template transit<Wait<X>>();
+                return;
+            }
+            if (++closing_ticks >= prm.gripper_settle_ticks) {
+                c.command.gripper = GripperCommand::open;  // missed: open and go on
+                closing_ticks = -1;
+                ++failed_grips;
+            }
+            return;
+        }
+        const PerceptronOutput out = evaluate(*weights, perceptron_input(p));
+        if (out.o3 > 0.5f && grasping_requirements_met(p, prm)) {
+            c.command.gripper = GripperCommand::close;
+            behaviours::stop_tracks(c.command);
+            closing_ticks = 0;
+            return;
+        }
+        const float speed = prm.max_track_speed * prm.self_assemble_speed_fraction;
+        c.command.left_track_speed = behaviours::clamp_speed(out.o1 * speed, prm);
+        c.command.right_track_speed = behaviours::clamp_speed(out.o2 * speed, prm);
+    }
+};
+
+}  // namespace swarmbot
