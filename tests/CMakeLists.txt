@@ -19,6 +19,13 @@ function(swarmbot_catch_test name)
 endfunction()
 
 foreach(dir IN ITEMS unit headers firmware mock socketcan integration package cross bench hil fuzz)
+  # Backend tests only when that backend is built.
+  if(dir STREQUAL "mock" AND NOT TARGET swarmbot_hal_mock)
+    continue()
+  endif()
+  if(dir MATCHES "^(socketcan|hil)$" AND NOT TARGET swarmbot_hal_socketcan)
+    continue()
+  endif()
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

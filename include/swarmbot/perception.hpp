@@ -13,13 +13,6 @@ namespace swarmbot {
 
 inline constexpr float camera_range = 0.5f;  // m; the omnidirectional camera sees LEDs this far
 
-inline bool Percepts::obstacle_towards(float bearing, float half_width) const {
-    for (std::size_t i = 0; i < proximity_sensor_count; ++i) {
-        if (proximity_over[i] && std::fabs(wrap_angle(proximity_sensor_bearing(i) - bearing)) <= half_width) return true;
-    }
-    return false;
-}
-
 namespace detail {
 inline ColourPercept& percept_for(Percepts& p, Colour c) {
     switch (c) {

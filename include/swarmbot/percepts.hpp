@@ -5,6 +5,9 @@
 #include <array>
 #include <cstddef>
 
+#include <cmath>
+
+#include "swarmbot/angles.hpp"
 #include "swarmbot/hal.hpp"
 
 namespace swarmbot {
@@ -51,8 +54,13 @@ struct Percepts {
     GripperReading gripper{};
     float turret_angle = 0.0f;  // rad, tracks relative to turret
 
-    // True when some sensor found an obstacle within Parameters::path_half_width of `bearing`.
-    bool obstacle_towards(float bearing, float half_width) const;
+    // True when a sensor within `half_width` of `bearing` reads over the obstacle threshold.
+    bool obstacle_towards(float bearing, float half_width) const {
+        for (std::size_t i = 0; i < proximity_sensor_count; ++i) {
+            if (proximity_over[i] && std::fabs(wrap_angle(proximity_sensor_bearing(i) - bearing)) <= half_width) return true;
+        }
+        return false;
+    }
 };
 
 }  // namespace swarmbot

@@ -147,7 +147,7 @@ static_assert(hsm::edge_count<M> == 5 + 2 + 1 + 2 + 1 + 1);
 static_assert(hsm::edge_count<Small> == 1);  // Solo -> Cruising is not in Small
 static_assert(!std::is_polymorphic_v<M>);
 
-TEST_CASE("hsm: start enters the initial state; composite targets enter their initial child") {
+TEST_CASE("hsm: start enters the initial state and composite targets enter their initial child") {
     Ctx c;
     M m;
     CHECK(std::string(m.active_name()) == "(not started)");
@@ -205,7 +205,7 @@ TEST_CASE("hsm: a transition into a nested state from outside enters outermost f
     CHECK(m.is<Cruising>());
 }
 
-TEST_CASE("hsm: a self-transition re-enters the state; to an ancestor re-enters the composite") {
+TEST_CASE("hsm: a self-transition re-enters the state and one to an ancestor re-enters the composite") {
     Ctx c;
     M m;
     m.start(c);

@@ -6,7 +6,7 @@
 
 using swarmbot::Random;
 
-TEST_CASE("Random: same seed, same stream; different seeds differ") {
+TEST_CASE("Random: same seed, same stream, and different seeds differ") {
     Random a(42), b(42), c(43);
     int differ = 0;
     for (int i = 0; i < 100; ++i) {

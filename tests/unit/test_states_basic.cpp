@@ -1,0 +1,363 @@
+// The basic self-assembly response strategy's states, from scripted percepts: every sentence
+// of the seed's state list (Figures 2 and 3).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "state_harness.hpp"
+
+using namespace swarmbot;
+using swarmbot::testing::StateHarness;
+using swarmbot::testing::see;
+using swarmbot::testing::light_ahead;
+using swarmbot::testing::obstacle_at;
+using B = strategies::Basic;
+
+TEST_CASE("Independent Phototaxis: blue, heads for the light, turning towards it") {
+    StateHarness<B> h;
+    h.start();
+    REQUIRE(h.in<IndependentPhototaxis<B>>());
+    h.percepts = light_ahead(0.0f);
+    h.step();
+    CHECK(h.all_leds(Colour::blue));
+    CHECK(h.command.left_track_speed == Approx(h.params.max_track_speed));
+    CHECK(h.command.right_track_speed == Approx(h.params.max_track_speed));
+    h.percepts = light_ahead(deg_to_rad(30.0f));  // light to the left: right track faster
+    h.step();
+    CHECK(h.command.right_track_speed > h.command.left_track_speed);
+    CHECK(h.command.left_track_speed > 0.0f);
+    h.percepts = light_ahead(deg_to_rad(-150.0f));  // behind on the right: turn on the spot clockwise
+    h.step();
+    CHECK(h.command.left_track_speed > 0.0f);
+    CHECK(h.command.right_track_speed < 0.0f);
+    CHECK(h.in<IndependentPhototaxis<B>>());
+}
+
+TEST_CASE("Independent Phototaxis: maximum speed falls linearly with inclination") {
+    StateHarness<B> h;
+    h.start();
+    auto speed_at = [&](float deg) {
+        h.percepts = light_ahead(0.0f);
+        h.percepts.inclination = deg_to_rad(deg);
+        h.step();
+        return h.command.left_track_speed;
+    };
+    const float s0 = speed_at(0.0f), s5 = speed_at(5.0f), s10 = speed_at(10.0f);
+    CHECK(s5 < s0);
+    CHECK(s10 < s5);
+    CHECK((s0 - s5) == Approx(s5 - s10).epsilon(1e-3));  // linear
+    CHECK(s10 == Approx(h.params.max_track_speed * (1.0f - 10.0f * h.params.speed_reduction_per_degree)));
+    CHECK(h.in<IndependentPhototaxis<B>>());
+}
+
+TEST_CASE("Independent Phototaxis: danger of toppling, red or green -> Anti Phototaxis") {
+    for (int why = 0; why < 3; ++why) {
+        StateHarness<B> h;
+        h.start();
+        h.percepts = light_ahead();
+        if (why == 0) {
+            h.percepts.inclination = h.params.topple_danger_inclination + 0.01f;
+            h.percepts.topple_danger = true;
+        }
+        if (why == 1) see(h.percepts.red, 1.0f, 0.3f);
+        if (why == 2) see(h.percepts.green, -2.0f, 0.45f);
+        h.step();
+        CHECK(h.in<AntiPhototaxis<B>>());
+    }
+}
+
+TEST_CASE("Independent Phototaxis: proximity over the threshold -> Avoid Obstacle -> back when clear") {
+    StateHarness<B> h;
+    h.start();
+    h.percepts = light_ahead();
+    obstacle_at(h.percepts, 0);  // straight ahead
+    h.step();
+    REQUIRE(h.in<AvoidObstacle<B>>());
+    h.step();
+    CHECK(h.all_leds(Colour::blue));
+    // Obstacle ahead: it turns away (the tracks counter-rotate).
+    CHECK(h.command.left_track_speed * h.command.right_track_speed < 0.0f);
+    h.percepts = light_ahead();
+    obstacle_at(h.percepts, 4);  // on the left (96 deg): it drives off to the right, away
+    h.step();
+    CHECK(h.command.left_track_speed > h.command.right_track_speed);
+    h.percepts = light_ahead();
+    h.step();
+    CHECK(h.in<IndependentPhototaxis<B>>());
+}
+
+TEST_CASE("Independent execution only: Anti Phototaxis is never entered") {
+    using I = strategies::Independent;
+    static_assert(!strategy_machine<I>::contains<AntiPhototaxis<I>>);
+    StateHarness<I> h;
+    h.start();
+    h.percepts = light_ahead();
+    h.percepts.topple_danger = true;
+    see(h.percepts.red, 0.0f, 0.05f);
+    see(h.percepts.green, 0.0f, 0.05f);
+    h.step(50);
+    CHECK(h.in<IndependentPhototaxis<I>>());
+    CHECK(h.command.left_track_speed > 0.0f);
+}
+
+TEST_CASE("Anti Phototaxis: green, retreats from the light at reduced speed for the set time, then Aggregate") {
+    StateHarness<B> h;
+    h.start_in<AntiPhototaxis<B>>();
+    h.percepts = light_ahead(pi);  // light behind: away is straight ahead
+    const int ticks = static_cast<int>(std::lround(h.params.anti_phototaxis_duration / h.params.control_period));
+    h.step();
+    CHECK(h.all_leds(Colour::green));
+    const float expected = h.params.max_track_speed * h.params.anti_phototaxis_speed_fraction;
+    CHECK(h.command.left_track_speed == Approx(expected));
+    CHECK(h.command.right_track_speed == Approx(expected));
+    h.step(ticks - 1);  // `ticks` ticks of retreat in all
+    CHECK(h.in<AntiPhototaxis<B>>());
+    h.step();
+    CHECK(h.in<Aggregate<B>>());
+}
+
+TEST_CASE("Anti Phototaxis: pauses (does not avoid) while an obstacle is in its path") {
+    StateHarness<B> h;
+    h.start_in<AntiPhototaxis<B>>();
+    h.percepts = light_ahead(pi);
+    obstacle_at(h.percepts, 0);
+    h.step();
+    CHECK(h.machine.state<AntiPhototaxis<B>>().paused);
+    CHECK(h.command.left_track_speed == 0.0f);
+    CHECK(h.command.right_track_speed == 0.0f);
+    CHECK(h.in<AntiPhototaxis<B>>());  // no Avoid Obstacle
+    h.percepts = light_ahead(pi);
+    obstacle_at(h.percepts, 7);  // behind (168 deg): not in its path
+    h.step();
+    CHECK_FALSE(h.machine.state<AntiPhototaxis<B>>().paused);
+    CHECK(h.command.left_track_speed > 0.0f);
+}
+
+TEST_CASE("Aggregate: green, and red close -> Self Assemble (red has precedence over green)") {
+    StateHarness<B> h;
+    h.start_in<Aggregate<B>>();
+    h.percepts = light_ahead();
+    see(h.percepts.green, 0.0f, 0.05f);
+    see(h.percepts.red, 0.5f, 0.07f);
+    h.step();
+    CHECK(h.in<SelfAssemble<B>>());
+}
+
+TEST_CASE("Aggregate: red far -> approach red, even with green close") {
+    StateHarness<B> h;
+    h.start_in<Aggregate<B>>();
+    h.percepts = light_ahead();
+    see(h.percepts.red, deg_to_rad(40.0f), 0.3f);
+    see(h.percepts.green, 0.0f, 0.05f);
+    for (int i = 0; i < 200; ++i) {
+        h.step();
+        REQUIRE(h.in<Aggregate<B>>());  // never seeds while red is seen
+    }
+    CHECK(h.all_leds(Colour::green));
+    CHECK(h.command.right_track_speed > h.command.left_track_speed);  // turns left, towards red
+    CHECK(h.command.left_track_speed > 0.0f);
+}
+
+TEST_CASE("Aggregate: green far -> approach green, nothing seen -> random walk") {
+    StateHarness<B> h;
+    h.start_in<Aggregate<B>>();
+    h.percepts = light_ahead();
+    see(h.percepts.green, deg_to_rad(-30.0f), 0.3f);
+    h.step();
+    CHECK(h.command.left_track_speed > h.command.right_track_speed);  // turns right, towards green
+    CHECK(h.in<Aggregate<B>>());
+    h.percepts = light_ahead();
+    float min_diff = 1, max_diff = -1;
+    for (int i = 0; i < 300; ++i) {
+        h.step();
+        const float d = h.command.right_track_speed - h.command.left_track_speed;
+        min_diff = std::min(min_diff, d);
+        max_diff = std::max(max_diff, d);
+        REQUIRE(h.command.left_track_speed + h.command.right_track_speed > 0.0f);  // keeps moving
+    }
+    CHECK(min_diff < -0.01f);  // it turned both ways
+    CHECK(max_diff > 0.01f);
+    CHECK(h.in<Aggregate<B>>());
+}
+
+TEST_CASE("Aggregate: green close and no red -> Assembly Seed with probability 0.04 per tick") {
+    StateHarness<B> h;
+    h.percepts = light_ahead();
+    see(h.percepts.green, 0.0f, 0.05f);
+    const int n = 100000;
+    int seeds = 0;
+    h.start_in<Aggregate<B>>();
+    for (int i = 0; i < n; ++i) {
+        h.step();
+        if (h.in<AssemblySeed<B>>()) {
+            ++seeds;
+            h.start_in<Aggregate<B>>();
+        }
+    }
+    const double p = h.params.seed_probability;
+    const double sd = std::sqrt(n * p * (1 - p));
+    CHECK(std::abs(seeds - n * p) < 3 * sd);
+}
+
+TEST_CASE("Assembly Seed: red and stationary, and with no red for 3 s -> Wait, remembering it seeded") {
+    StateHarness<B> h;
+    h.start_in<AssemblySeed<B>>();
+    h.percepts = light_ahead();
+    see(h.percepts.green, 0.0f, 0.05f);
+    const int ticks = static_cast<int>(std::lround(h.params.seed_timeout / h.params.control_period));
+    h.step(ticks);
+    CHECK(h.all_leds(Colour::red));
+    CHECK(h.command.left_track_speed == 0.0f);
+    CHECK(h.command.right_track_speed == 0.0f);
+    CHECK(h.in<AssemblySeed<B>>());
+    CHECK_FALSE(h.memory.seeded);
+    h.step();
+    CHECK(h.in<Wait<B>>());
+    CHECK(h.memory.seeded);
+}
+
+TEST_CASE("Assembly Seed: two nearby seeds see each other's red within 3 s and both revert to Aggregate") {
+    StateHarness<B> a, b;
+    a.start_in<AssemblySeed<B>>();
+    b.start_in<AssemblySeed<B>>();
+    for (int i = 0; i < 5 && (a.in<AssemblySeed<B>>() || b.in<AssemblySeed<B>>()); ++i) {
+        // Each sees the other's LEDs from the previous tick.
+        a.percepts = light_ahead();
+        b.percepts = light_ahead();
+        if (b.all_leds(Colour::red)) see(a.percepts.red, 0.0f, 0.06f);
+        if (a.all_leds(Colour::red)) see(b.percepts.red, pi, 0.06f);
+        if (i == 0) {  // on the first tick neither has lit its LEDs yet
+            see(a.percepts.red, 0.0f, 0.06f);
+            see(b.percepts.red, pi, 0.06f);
+        }
+        a.step();
+        b.step();
+    }
+    CHECK(a.in<Aggregate<B>>());
+    CHECK(b.in<Aggregate<B>>());
+    CHECK_FALSE(a.memory.seeded);
+    CHECK_FALSE(b.memory.seeded);
+}
+
+TEST_CASE("Assembly Seed: red seen only after the timeout does not revert (it is an assembling s-bot's)") {
+    StateHarness<B> h;
+    h.start_in<AssemblySeed<B>>();
+    h.percepts = light_ahead();
+    see(h.percepts.green, 0.0f, 0.05f);
+    h.step(static_cast<int>(std::lround(h.params.seed_timeout / h.params.control_period)));
+    see(h.percepts.red, 0.0f, 0.06f);
+    h.step();
+    CHECK(h.in<Wait<B>>());
+}
+
+namespace {
+// A network that drives straight ahead and always wants to grip (test weights, not evolved).
+constexpr PerceptronWeights forward_and_grip{0, 0, 0, 0, 1.0f, 0, 0, 0, 0, 1.0f, 0, 0, 0, 0, 5.0f};
+}
+
+TEST_CASE("Self Assemble: the perceptron's o1, o2 drive the tracks") {
+    StateHarness<B> h;
+    h.start_in<SelfAssemble<B>>();
+    h.machine.state<SelfAssemble<B>>().weights = &forward_and_grip;
+    h.percepts = light_ahead();
+    see(h.percepts.red, 0.0f, 0.07f);
+    h.step();
+    const float expected = std::tanh(1.0f) * h.params.max_track_speed * h.params.self_assemble_speed_fraction;
+    CHECK(h.command.left_track_speed == Approx(expected));
+    CHECK(h.command.right_track_speed == Approx(expected));
+    CHECK(h.all_leds(Colour::green));
+    CHECK(h.command.gripper != GripperCommand::close);  // requirements not met: nothing between the jaws
+}
+
+TEST_CASE("Self Assemble: o3 > 0.5 and grasping requirements met -> close, connected -> Wait") {
+    StateHarness<B> h;
+    h.start_in<SelfAssemble<B>>();
+    h.machine.state<SelfAssemble<B>>().weights = &forward_and_grip;
+    h.percepts = light_ahead();
+    see(h.percepts.red, 0.0f, 0.06f);
+    h.percepts.gripper.object_between_jaws = true;
+    h.step();
+    CHECK(h.command.gripper == GripperCommand::close);
+    h.percepts.gripper.connected = true;
+    h.percepts.gripper.aperture = 0.3f;
+    h.step();
+    CHECK(h.in<Wait<B>>());
+}
+
+TEST_CASE("Self Assemble: a failed grip opens the gripper and keeps trying") {
+    StateHarness<B> h;
+    h.start_in<SelfAssemble<B>>();
+    auto& sa = h.machine.state<SelfAssemble<B>>();
+    sa.weights = &forward_and_grip;
+    h.percepts = light_ahead();
+    see(h.percepts.red, 0.0f, 0.06f);
+    h.percepts.gripper.object_between_jaws = true;
+    h.step();
+    REQUIRE(h.command.gripper == GripperCommand::close);
+    bool opened = false;
+    for (int i = 0; i < h.params.gripper_settle_ticks; ++i) {
+        h.step();
+        opened = opened || h.command.gripper == GripperCommand::open;
+    }
+    CHECK(opened);
+    CHECK(sa.failed_grips == 1);
+    CHECK(h.in<SelfAssemble<B>>());
+    h.step();
+    CHECK(h.command.gripper == GripperCommand::close);  // tries again
+}
+
+TEST_CASE("Self Assemble: a zero network with o3 = 0.5 never closes the gripper") {
+    constexpr PerceptronWeights zero{};
+    StateHarness<B> h;
+    h.start_in<SelfAssemble<B>>();
+    h.machine.state<SelfAssemble<B>>().weights = &zero;
+    h.percepts = light_ahead();
+    see(h.percepts.red, 0.0f, 0.06f);
+    h.percepts.gripper.object_between_jaws = true;
+    h.step(10);
+    CHECK(h.command.gripper != GripperCommand::close);
+}
+
+TEST_CASE("Wait: red and stationary while any green is seen, -> Connected Phototaxis when none is") {
+    StateHarness<B> h;
+    h.start_in<Wait<B>>();
+    h.percepts = light_ahead();
+    see(h.percepts.green, 2.0f, 0.45f);
+    for (int i = 0; i < 100; ++i) {
+        h.step();
+        REQUIRE(h.in<Wait<B>>());
+    }
+    CHECK(h.all_leds(Colour::red));
+    CHECK(h.command.left_track_speed == 0.0f);
+    CHECK(h.command.turret_rotation_speed == 0.0f);
+    h.percepts = light_ahead();
+    see(h.percepts.red, 0.0f, 0.06f);  // red does not hold it
+    h.step();
+    CHECK(h.in<ConnectedPhototaxis<B, BaseRole>>());
+}
+
+TEST_CASE("Connected Phototaxis: red, turret fixed, tracks rotate towards the light, then drive") {
+    StateHarness<B> h;
+    h.start_in<ConnectedPhototaxis<B, BaseRole>>();
+    h.percepts = light_ahead(deg_to_rad(90.0f));
+    h.percepts.turret_angle = 0.0f;
+    h.step();
+    CHECK(h.all_leds(Colour::red));
+    CHECK(h.command.turret_rotation_speed > 0.0f);  // tracks turn anti-clockwise towards 90 deg
+    CHECK(h.command.left_track_speed == 0.0f);      // not aligned yet: does not drive
+    CHECK(h.command.gripper == GripperCommand::hold);
+    h.percepts.turret_angle = deg_to_rad(88.0f);
+    h.step();
+    CHECK(h.command.left_track_speed > 0.0f);
+    CHECK(h.command.left_track_speed == h.command.right_track_speed);  // straight along the tracks
+    CHECK(h.in<ConnectedPhototaxis<B, BaseRole>>());
+}
+
+TEST_CASE("Preemptive self-assembly starts in Aggregate and basic in Independent Phototaxis") {
+    StateHarness<strategies::Preemptive> p;
+    p.start();
+    CHECK(p.in<Aggregate<strategies::Preemptive>>());
+    StateHarness<B> b;
+    b.start();
+    CHECK(b.in<IndependentPhototaxis<B>>());
+}
