@@ -1,0 +1,2 @@
+# The host's Catch2 version check (header-only: it does not check the pointer size).
+include(/usr/lib/cmake/Catch2/Catch2ConfigVersion.cmake)

@@ -1,0 +1,39 @@
+#!/bin/sh
+# CTest `cross.firmware_cortex_m4`: build the bare-metal program firmware/cortex_m4 with the
+# arm-none-eabi toolchain in a sub-build, print its size, and check the image: it links no
+# heap allocator and no exception machinery.
+# Usage: run_firmware_m4.sh <source dir> <sub-build dir> <cmake>
+# Exit status 77 (the test's SKIP_RETURN_CODE) when the toolchain is missing.
+set -u
+src=$1 bin=$2 cmake=$3
+
+for tool in arm-none-eabi-g++ arm-none-eabi-size arm-none-eabi-nm; do
+  if ! command -v "$tool" >/dev/null 2>&1; then
+    echo "SKIPPED: $tool not found (Debian packages gcc-arm-none-eabi, libstdc++-arm-none-eabi-newlib)"
+    exit 77
+  fi
+done
+if ! echo '#include <cstdint>' | arm-none-eabi-g++ -x c++ -fsyntax-only - >/dev/null 2>&1; then
+  echo "SKIPPED: arm-none-eabi-g++ has no C++ library (Debian package libstdc++-arm-none-eabi-newlib)"
+  exit 77
+fi
+
+"$cmake" -S "$src/firmware/cortex_m4" -B "$bin" -DCMAKE_BUILD_TYPE=MinSizeRel \
+  -DCMAKE_TOOLCHAIN_FILE="$src/cmake/toolchains/arm-none-eabi.cmake" \
+  -DSWARMBOT_SOURCE_DIR="$src" || exit 1
+"$cmake" --build "$bin" -j2 || exit 1
+
+elf=$bin/sbot_cortex_m4.elf
+arm-none-eabi-size "$elf" || exit 1
+text=$(arm-none-eabi-size "$elf" | awk 'NR == 2 { print $1 }')
+echo "sbot_cortex_m4 text_bytes=$text"
+
+# Symbols that must not be in the image: heap allocation, exceptions, RTTI.
+forbidden=$(arm-none-eabi-nm "$elf" | awk '{ print $NF }' |
+  grep -E '^(malloc|_malloc_r|calloc|realloc|free|_free_r|_sbrk|_Znw.*|_Zna.*|__cxa_allocate_exception|__cxa_throw|__gxx_personality_v0|_ZTI.*)$')
+if [ -n "$forbidden" ]; then
+  echo "FAILED: the firmware image links forbidden symbols:"
+  echo "$forbidden"
+  exit 1
+fi
+echo "no heap, exception or RTTI symbols in the image"

@@ -1,0 +1,24 @@
+# Sub-project of the `cross` tests: swarmbot's unit tests (tests/unit/*.cpp) built for the
+# s-bot's ARMv5TE Linux and run under qemu. Configured by run_cross_unit.sh with
+# -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-linux-gnueabi.cmake.
+cmake_minimum_required(VERSION 3.25)
+project(swarmbot_cross_unit LANGUAGES CXX)
+
+set(SWARMBOT_SOURCE_DIR "${CMAKE_CURRENT_LIST_DIR}/../../.." CACHE PATH "swarmbot's source tree")
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# As a sub-project swarmbot adds no tests, examples or install rules of its own.
+add_subdirectory(${SWARMBOT_SOURCE_DIR} swarmbot EXCLUDE_FROM_ALL)
+
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+enable_testing()
+
+file(GLOB unit_sources CONFIGURE_DEPENDS "${SWARMBOT_SOURCE_DIR}/tests/unit/*.cpp")
+add_executable(test_core_arm "${SWARMBOT_SOURCE_DIR}/tests/catch_main.cpp" ${unit_sources})
+target_link_libraries(test_core_arm PRIVATE swarmbot::core Catch2::Catch2)
+swarmbot_warnings(test_core_arm)
+# Test discovery runs the binary at build time, through CMAKE_CROSSCOMPILING_EMULATOR.
+catch_discover_tests(test_core_arm TEST_PREFIX "arm:")

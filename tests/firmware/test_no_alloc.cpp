@@ -1,0 +1,205 @@
+// Zero heap allocations on the per-tick path. This program replaces the global operator
+// new/delete and glibc's malloc family with counting versions, then runs machines for
+// 10,000 updates and asserts that nothing was allocated meanwhile.
+#include <catch2/catch.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+#include "swarmbot/hal.hpp"
+#include "swarmbot/hsm/machine.hpp"
+#include "swarmbot/hsm/recorder.hpp"
+#include "swarmbot/random.hpp"
+
+// ---- counting allocator -------------------------------------------------------------------
+extern "C" {
+// glibc's own entry points, which the replacements forward to.
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
+
+namespace {
+struct Counters {
+    std::size_t mallocs = 0;  // malloc, calloc, realloc, aligned allocations
+    std::size_t news = 0;     // every global operator new
+};
+Counters counters;
+}  // namespace
+
+extern "C" void* malloc(std::size_t n) noexcept {
+    ++counters.mallocs;
+    return __libc_malloc(n);
+}
+extern "C" void* calloc(std::size_t count, std::size_t n) noexcept {
+    ++counters.mallocs;
+    return __libc_calloc(count, n);
+}
+extern "C" void* realloc(void* p, std::size_t n) noexcept {
+    ++counters.mallocs;
+    return __libc_realloc(p, n);
+}
+extern "C" void* aligned_alloc(std::size_t alignment, std::size_t n) noexcept {
+    ++counters.mallocs;
+    return __libc_memalign(alignment, n);
+}
+extern "C" void free(void* p) noexcept { __libc_free(p); }
+
+namespace {
+void* counted_new(std::size_t n, std::size_t alignment = alignof(std::max_align_t)) {
+    ++counters.news;
+    if (n == 0) n = 1;
+    void* p = alignment > alignof(std::max_align_t) ? __libc_memalign(alignment, n) : __libc_malloc(n);
+    if (p == nullptr) std::abort();  // built without exceptions: no std::bad_alloc
+    return p;
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted_new(n); }
+void* operator new[](std::size_t n) { return counted_new(n); }
+void* operator new(std::size_t n, std::align_val_t a) { return counted_new(n, static_cast<std::size_t>(a)); }
+void* operator new[](std::size_t n, std::align_val_t a) { return counted_new(n, static_cast<std::size_t>(a)); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_new(n); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_new(n); }
+void operator delete(void* p) noexcept { __libc_free(p); }
+void operator delete[](void* p) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+
+namespace {
+// Allocations made while `f` runs. Read before any assertion (Catch itself may allocate).
+template <class F>
+Counters allocations_during(F&& f) {
+    const Counters before = counters;
+    f();
+    return {counters.mallocs - before.mallocs, counters.news - before.news};
+}
+
+// ---- a machine with every engine feature on the per-tick path ------------------------------
+namespace hsm = swarmbot::hsm;
+
+struct Ctx {
+    swarmbot::Random random{42};
+    swarmbot::ActuatorCommands commands{};
+    std::uint32_t work = 0;
+};
+
+struct Search;
+struct Phototaxis;
+struct Avoid;
+struct Grip;
+struct Connected;
+struct SafeStop;
+
+struct Search {
+    static constexpr const char* name = "Search";
+    using transitions = hsm::transitions<Grip>;
+    template <class C>
+    void update(Ctx& ctx, C& ctl) {
+        if (ctx.random.chance(0.05f)) ctl.template transit<Grip>();
+    }
+};
+struct Phototaxis {
+    static constexpr const char* name = "Phototaxis";
+    using transitions = hsm::transitions<Avoid>;
+    template <class C>
+    void update(Ctx& ctx, C& ctl) {
+        ctx.commands.left_track_speed = ctx.random.uniform(0.0f, 0.1f);
+        if (ctx.random.chance(0.2f)) ctl.template transit<Avoid>();
+    }
+};
+struct Avoid {
+    static constexpr const char* name = "Avoid";
+    using transitions = hsm::transitions<Phototaxis>;
+    template <class C>
+    void update(Ctx& ctx, C& ctl) {
+        ctx.commands.left_track_speed = -0.05f;
+        if (ctx.random.chance(0.3f)) ctl.template transit<Phototaxis>();
+    }
+};
+struct Grip {
+    static constexpr const char* name = "Grip";
+    using transitions = hsm::transitions<Connected, Search>;
+    template <class C>
+    void enter(Ctx& ctx, C&) { ctx.commands.gripper = swarmbot::GripperCommand::close; }
+    template <class C>
+    void update(Ctx& ctx, C& ctl) {
+        if (ctx.random.chance(0.5f)) {
+            ctl.template transit<Connected>();
+        } else {
+            ctl.template transit<Search>();
+        }
+    }
+    void exit(Ctx& ctx) { ctx.work += 1; }
+};
+struct Connected {
+    static constexpr const char* name = "Connected";
+    using transitions = hsm::transitions<Search>;
+    template <class C>
+    void update(Ctx& ctx, C& ctl) {
+        ctx.work += 2;
+        if (ctx.random.chance(0.1f)) ctl.template transit<Search>();
+    }
+};
+struct SafeStop {
+    static constexpr const char* name = "Safe Stop";
+    template <class C>
+    void enter(Ctx& ctx, C&) { ctx.commands = swarmbot::ActuatorCommands::safe(); }
+};
+
+using Tree = hsm::tree<hsm::composite<Search, hsm::leaf<Phototaxis>, hsm::leaf<Avoid>>, hsm::leaf<Grip>,
+                       hsm::leaf<Connected>, hsm::leaf<SafeStop>>;
+using Machine = hsm::Machine<Ctx, Tree, Search, SafeStop, hsm::history>;
+
+constexpr int updates = 10'000;
+}  // namespace
+
+TEST_CASE("the allocation counters see allocations") {
+    // Proves the replacements are in effect, so that a zero below means something.
+    const Counters c = allocations_during([] {
+        int* volatile p = new int(1);
+        delete p;
+        void* volatile q = std::malloc(16);
+        std::free(q);
+    });
+    CHECK(c.news == 1);
+    CHECK(c.mallocs == 1);  // operator new forwards to glibc directly: only malloc counts here
+}
+
+TEST_CASE("a machine allocates nothing over 10,000 updates, transitions and faults included") {
+    Ctx ctx;
+    Machine machine;
+    hsm::Recorder recorder;
+    machine.set_recorder(&recorder);
+    std::uint32_t transitions_seen = 0;
+    std::uint32_t faults = 0;
+    const Counters c = allocations_during([&] {
+        machine.start(ctx);
+        hsm::StateId last = machine.active();
+        for (int i = 0; i < updates; ++i) {
+            if (i % 1000 == 500) {
+                machine.enter_fault(ctx);
+                ++faults;
+            } else if (machine.in_fault()) {
+                machine.clear_fault(ctx);
+            }
+            machine.update(ctx);
+            if (machine.active() != last) ++transitions_seen;
+            last = machine.active();
+        }
+    });
+    CHECK(c.news == 0);
+    CHECK(c.mallocs == 0);
+    // The run exercised the engine: many transitions and every fault escape.
+    CHECK(transitions_seen > 1000);
+    CHECK(faults == 10);
+    CHECK_FALSE(machine.transition_chain_overflowed());
+}

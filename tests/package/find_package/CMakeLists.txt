@@ -1,0 +1,49 @@
+# Consumer of an installed swarmbot, found with find_package(CONFIG) in a fresh prefix.
+# -DSWARMBOT_EXPECTED_PREFIX=<prefix>: fail unless swarmbot was found there (not elsewhere).
+# -DCONSUMER_CORE_ONLY=ON: use only swarmbot::core and its headers (32-bit consumers: a
+# backend's compiled library, if any, is built for the host).
+cmake_minimum_required(VERSION 3.25)
+project(swarmbot_find_package_consumer LANGUAGES CXX)
+option(CONSUMER_CORE_ONLY "Use only swarmbot::core" OFF)
+
+find_package(swarmbot 0.1 CONFIG REQUIRED)
+if(SWARMBOT_EXPECTED_PREFIX)
+  file(REAL_PATH "${swarmbot_DIR}" found_dir)
+  file(REAL_PATH "${SWARMBOT_EXPECTED_PREFIX}" expected_prefix)
+  string(FIND "${found_dir}" "${expected_prefix}/" where)
+  if(NOT where EQUAL 0)
+    message(FATAL_ERROR "swarmbot found in ${found_dir}, expected under ${expected_prefix}")
+  endif()
+endif()
+message(STATUS "swarmbot ${swarmbot_VERSION} from ${swarmbot_DIR}, pointer size ${CMAKE_SIZEOF_VOID_P}")
+
+# One translation unit that includes every installed header: the install is complete and each
+# header compiles from the installed tree.
+get_filename_component(prefix "${swarmbot_DIR}/../../.." ABSOLUTE)
+set(header_root "${prefix}/include")
+file(GLOB_RECURSE headers RELATIVE "${header_root}" "${header_root}/swarmbot/*.hpp")
+if(CONSUMER_CORE_ONLY)
+  list(FILTER headers EXCLUDE REGEX "^swarmbot/hal/")
+endif()
+if(NOT headers)
+  message(FATAL_ERROR "no swarmbot headers installed under ${header_root}")
+endif()
+set(all_headers "// Generated: every installed swarmbot header.\n")
+foreach(h IN LISTS headers)
+  string(APPEND all_headers "#include <${h}>\n")
+endforeach()
+file(CONFIGURE OUTPUT all_headers.cpp CONTENT "${all_headers}")
+
+add_executable(consumer "${CMAKE_CURRENT_LIST_DIR}/../consumer_main.cpp" "${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp")
+target_compile_options(consumer PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
+target_link_libraries(consumer PRIVATE swarmbot::core)
+if(NOT CONSUMER_CORE_ONLY)
+  # Every backend the package exports (header-only or compiled) links into a plain consumer.
+  get_directory_property(imported IMPORTED_TARGETS)
+  list(FILTER imported INCLUDE REGEX "^swarmbot::")
+  message(STATUS "swarmbot targets: ${imported}")
+  target_link_libraries(consumer PRIVATE ${imported})
+endif()
+
+enable_testing()
+add_test(NAME consumer COMMAND consumer)
