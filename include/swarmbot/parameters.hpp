@@ -29,8 +29,8 @@ struct Parameters {
     float gripped_led_range = 0.16f;  // m; a follower's gripped neighbour's LEDs are nearer than this...
     float gripped_led_sector = deg_to_rad(75.0f);  // ...and within this bearing of the gripper
     // Danger of toppling: inclination beyond which a lone s-bot retreats (below the mock's lone
-    // tipping angle, above the 10 degree hill a lone s-bot can cross).
-    float topple_danger_inclination = deg_to_rad(14.0f);
+    // tipping angle, 13.6 deg with its default com_height, and above the 10 deg hill a lone s-bot can cross).
+    float topple_danger_inclination = deg_to_rad(12.0f);
     // A hill is "detected" (connected coordination) beyond this inclination.
     float hill_detection_inclination = deg_to_rad(6.0f);
     // Obstacle: any proximity reading above this raw value (about 3 cm from the calibration curve).
