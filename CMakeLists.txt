@@ -44,6 +44,11 @@ if(SWARMBOT_BUILD_SOCKETCAN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/hal/socketca
   add_subdirectory(hal/socketcan)
 endif()
 
+# The experiment's logic runs on the mock.
+if(TARGET swarmbot_hal_mock)
+  add_subdirectory(experiment)
+endif()
+
 if(SWARMBOT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

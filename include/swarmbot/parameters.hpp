@@ -28,9 +28,13 @@ struct Parameters {
     float neighbour_range = 0.20f;  // m; LEDs this near belong to s-bots of the same swarm-bot (axis estimate)
     float gripped_led_range = 0.16f;  // m; a follower's gripped neighbour's LEDs are nearer than this...
     float gripped_led_sector = deg_to_rad(75.0f);  // ...and within this bearing of the gripper
-    // Danger of toppling: inclination beyond which a lone s-bot retreats (below the mock's lone
-    // tipping angle, 13.6 deg with its default com_height, and above the 10 deg hill a lone s-bot can cross).
-    float topple_danger_inclination = deg_to_rad(12.0f);
+    // Danger of toppling: inclination beyond which a lone s-bot retreats. It must lie above the
+    // 10 deg a lone s-bot can cross and below the mock's lone tipping angle (13.6 deg), low
+    // enough that one more tick of climbing (the body's tilt grows over its footprint, about
+    // 3 deg per tick at full speed onto a 30 deg slope) does not tip it over. Swept in the mock
+    // (basic, 30 deg hill, 20 trials): 12 deg -> 6 toppled; 11 and 10.5 deg -> none; 10 deg and
+    // below also trigger on the 10 deg hill.
+    float topple_danger_inclination = deg_to_rad(11.0f);
     // A hill is "detected" (connected coordination) beyond this inclination.
     float hill_detection_inclination = deg_to_rad(6.0f);
     // Obstacle: any proximity reading above this raw value (about 3 cm from the calibration curve).

@@ -1,0 +1,58 @@
+#pragma once
+// Trial lists, shards and parallel execution. Trial i of a cell (strategy x scenario) in a run
+// with seed S has trial seed S + i, so every strategy meets the same starting configurations
+// and results do not depend on --jobs or --shard.
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <thread>
+#include <vector>
+
+#include "swarmbot/experiment/trial.hpp"
+
+namespace swarmbot::experiment {
+
+inline std::vector<TrialSpec> build_trials(const std::vector<StrategyId>& strategies, const std::vector<Scenario>& scenarios,
+                                           std::size_t trials_per_cell, std::uint64_t seed) {
+    std::vector<TrialSpec> out;
+    out.reserve(strategies.size() * scenarios.size() * trials_per_cell);
+    for (StrategyId s : strategies) {
+        for (const Scenario& sc : scenarios) {
+            for (std::size_t i = 0; i < trials_per_cell; ++i) out.push_back(TrialSpec{s, sc, seed + i});
+        }
+    }
+    return out;
+}
+
+// Shard k (1-based) of n: every n-th trial starting at k - 1, so shards are disjoint, cover
+// the list, and each mixes strategies and scenarios (balanced work).
+inline std::vector<TrialSpec> shard(const std::vector<TrialSpec>& all, std::size_t k, std::size_t n) {
+    std::vector<TrialSpec> out;
+    for (std::size_t i = k - 1; i < all.size(); i += n) out.push_back(all[i]);
+    return out;
+}
+
+// Run every trial on `jobs` threads; records come back in the order of `specs`.
+// `progress(done, total)` is called from the calling thread's loop and worker threads alike
+// (it must be thread-safe) after each trial; it may be empty.
+inline std::vector<TrialRecord> run_trials(const std::vector<TrialSpec>& specs, std::size_t jobs,
+                                           const std::function<void(std::size_t, std::size_t)>& progress = {}) {
+    std::vector<TrialRecord> records(specs.size());
+    std::atomic<std::size_t> next{0}, done{0};
+    auto worker = [&] {
+        for (std::size_t i = next++; i < specs.size(); i = next++) {
+            records[i] = run_trial(specs[i]);
+            const std::size_t d = ++done;
+            if (progress) progress(d, specs.size());
+        }
+    };
+    if (jobs < 1) jobs = 1;
+    std::vector<std::thread> threads;
+    for (std::size_t j = 1; j < jobs && j < specs.size(); ++j) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+    return records;
+}
+
+}  // namespace swarmbot::experiment

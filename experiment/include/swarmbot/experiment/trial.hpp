@@ -1,0 +1,140 @@
+#pragma once
+// Run one hill-crossing trial: N controllers of one strategy on the kinematic mock.
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "swarmbot/controller.hpp"
+#include "swarmbot/experiment/scenario.hpp"
+#include "swarmbot/hal/mock/mock.hpp"
+
+namespace swarmbot::experiment {
+
+enum class Failure : std::uint8_t { none, toppled, timeout, invalid };
+
+constexpr const char* failure_name(Failure f) {
+    switch (f) {
+        case Failure::none: return "none";
+        case Failure::toppled: return "toppled";
+        case Failure::timeout: return "timeout";
+        case Failure::invalid: return "invalid";
+    }
+    return "?";
+}
+
+struct TrialRecord {
+    StrategyId strategy = StrategyId::basic;
+    Scenario scenario{};
+    std::uint64_t seed = 0;
+    bool success = false;
+    std::optional<double> completion_time_s;  // every s-bot in the target zone; none on failure
+    Failure failure = Failure::none;
+    std::size_t toppled = 0;          // s-bots toppled
+    bool assembled = false;           // some swarm-bot of >= 2 s-bots formed
+    std::size_t swarmbot_size = 1;    // largest swarm-bot size reached
+    std::optional<double> time_to_assemble_s;  // when the largest swarm-bot reached that size
+    std::uint64_t ticks = 0;
+    std::uint64_t trajectory_hash = 0;
+    int retreat_cycles = 0;           // connected coordination: the lead's retreat-and-rotate cycles
+    const char* error = nullptr;      // invalid scenario: which world parameter and why
+};
+
+// One frame of a replay: everything drawn for one s-bot at one tick.
+struct RobotFrame {
+    float x, y, heading, track_angle;
+    std::array<Colour, led_count> leds;
+    std::int32_t grips;
+    bool toppled;
+    std::uint8_t state;  // index into ReplayLog::state_names
+};
+
+// What --replay records of a trial (heap-backed: the experiment is host-side tooling).
+struct ReplayLog {
+    std::vector<const char*> state_names;  // the strategy's state names, by state id
+    std::size_t robots = 0;
+    std::vector<RobotFrame> frames;  // tick-major: frames[t * robots + i]
+    std::uint64_t ticks() const { return robots == 0 ? 0 : frames.size() / robots; }
+};
+
+namespace detail {
+template <class Strategy>
+TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Parameters& params) {
+    TrialRecord rec;
+    rec.strategy = spec.strategy;
+    rec.scenario = spec.scenario;
+    rec.seed = spec.seed;
+    auto created = mock::World::create(world_params(spec.scenario, spec.seed));
+    if (!created.ok()) {
+        rec.failure = Failure::invalid;
+        rec.error = created.error().parameter;
+        return rec;
+    }
+    mock::World& world = created.world();
+    using C = Controller<Strategy, mock::MockHAL>;
+    using M = typename C::machine_type;
+    const std::size_t n = world.robot_count();
+    std::vector<std::unique_ptr<C>> controllers;
+    controllers.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        controllers.push_back(std::make_unique<C>(world.hal(i), controller_seed(spec.seed, i), params));
+        controllers.back()->start();
+    }
+    if (replay != nullptr) {
+        replay->robots = n;
+        replay->state_names.clear();
+        for (hsm::StateId s = 0; s < M::state_count; ++s) replay->state_names.push_back(M::state_name(s));
+    }
+    const auto limit = static_cast<std::uint64_t>(std::ceil(spec.scenario.time_limit_s / 0.1 - 1e-9));
+    rec.failure = Failure::timeout;
+    for (std::uint64_t t = 0; t < limit; ++t) {
+        for (auto& c : controllers) c->tick();
+        world.step();
+        if (replay != nullptr) {
+            for (std::size_t i = 0; i < n; ++i) {
+                const mock::RobotView v = world.robot(i);
+                replay->frames.push_back(RobotFrame{static_cast<float>(v.x), static_cast<float>(v.y),
+                                                    static_cast<float>(v.heading), static_cast<float>(v.track_angle),
+                                                    v.leds, v.grips, v.toppled, controllers[i]->machine().active()});
+            }
+        }
+        std::size_t largest = 1;
+        for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, world.robot(i).swarmbot_size);
+        if (largest > rec.swarmbot_size) {
+            rec.swarmbot_size = largest;
+            rec.time_to_assemble_s = world.time();
+        }
+        if (world.toppled_count() > 0) {
+            rec.failure = Failure::toppled;
+            break;
+        }
+        if (world.all_in_target_zone()) {
+            rec.failure = Failure::none;
+            rec.success = true;
+            rec.completion_time_s = world.time();
+            break;
+        }
+    }
+    rec.assembled = rec.swarmbot_size >= 2;
+    rec.toppled = world.toppled_count();
+    rec.ticks = world.tick();
+    rec.trajectory_hash = world.trajectory_hash();
+    for (auto& c : controllers) rec.retreat_cycles = std::max(rec.retreat_cycles, c->memory().retreat_cycles);
+    return rec;
+}
+}  // namespace detail
+
+// Run one trial. Deterministic: the same spec gives the same record, bit for bit.
+inline TrialRecord run_trial(const TrialSpec& spec, ReplayLog* replay = nullptr, const Parameters& params = Parameters{}) {
+    switch (spec.strategy) {
+        case StrategyId::independent: return detail::run_trial_with<strategies::Independent>(spec, replay, params);
+        case StrategyId::basic: return detail::run_trial_with<strategies::Basic>(spec, replay, params);
+        case StrategyId::preemptive: return detail::run_trial_with<strategies::Preemptive>(spec, replay, params);
+        case StrategyId::coordination: return detail::run_trial_with<strategies::Coordination>(spec, replay, params);
+    }
+    return {};
+}
+
+}  // namespace swarmbot::experiment
