@@ -1,9 +1,9 @@
 # swarmbot's programs; each folder adds its own executables (landing in build/bin/).
-# Programs on the mock need it (and the experiment library built on it).
-if(NOT TARGET swarmbot_experiment)
-  return()
-endif()
+# All but the robot firmware run on the mock, through the experiment library built on it.
 foreach(dir IN ITEMS hill_crossing evolve_self_assembly bench_controller sbot_board_emulator sbot_firmware fault_sweep)
+  if(NOT dir STREQUAL "sbot_firmware" AND NOT TARGET swarmbot_experiment)
+    continue()
+  endif()
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
