@@ -1,0 +1,212 @@
+#pragma once
+// RAII raw PF_CAN socket bound to one interface. Every call returns a CanError value; nothing
+// throws and nothing allocates (the interface name lives in a fixed buffer).
+
+#include <array>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <span>
+
+#include <linux/can.h>
+#include <linux/can/raw.h>
+#include <net/if.h>
+#include <poll.h>
+#include <sys/ioctl.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "swarmbot/hal/socketcan/can_error.hpp"
+#include "swarmbot/hal/socketcan/frame.hpp"
+
+namespace swarmbot::socketcan {
+
+// A receive filter: a frame passes when (frame_id & mask) == (id & mask). With `invert` it
+// passes when that does not hold. Matches standard and extended identifiers alike.
+struct CanFilter {
+    std::uint32_t id = 0;
+    std::uint32_t mask = 0;
+    bool invert = false;
+};
+
+enum class RxKind : std::uint8_t { frame, error_frame, timeout, failure };
+
+struct RxResult {
+    RxKind kind = RxKind::timeout;
+    CanError error{};  // the decoded error frame (error_frame) or the failure (failure)
+};
+
+constexpr CanErrorKind errno_kind(int err) {
+    switch (err) {
+        case ENETDOWN:
+        case ENODEV:
+        case ENXIO: return CanErrorKind::interface_down;
+        case ENOBUFS: return CanErrorKind::tx_queue_full;
+        default: return CanErrorKind::io_error;
+    }
+}
+
+// Sends with a bounded retry on ENOBUFS (a full transmit queue): up to `retries` more attempts,
+// each after waiting `wait(ms)` for the queue to drain, then tx_queue_full. Other errors are
+// reported at once. `try_send()` returns 0 or an errno value. Separate from the socket so that
+// the policy is unit-tested without a full queue.
+template <class TrySend, class Wait>
+CanError send_with_retry(TrySend&& try_send, Wait&& wait, int retries, int wait_ms) {
+    for (int attempt = 0;; ++attempt) {
+        const int err = try_send();
+        if (err == 0) return {};
+        if (err == EINTR) continue;
+        if (err != ENOBUFS && err != EAGAIN) return CanError::of(errno_kind(err), err);
+        if (attempt >= retries) return CanError::of(CanErrorKind::tx_queue_full, err);
+        wait(wait_ms);
+    }
+}
+
+class CanSocket {
+public:
+    static constexpr int enobufs_retries = 3;  // after the first attempt
+    static constexpr int enobufs_wait_ms = 2;
+
+    CanSocket() = default;
+    CanSocket(const CanSocket&) = delete;
+    CanSocket& operator=(const CanSocket&) = delete;
+    CanSocket(CanSocket&& o) noexcept : fd_(o.fd_), name_(o.name_) { o.fd_ = -1; }
+    CanSocket& operator=(CanSocket&& o) noexcept {
+        if (this != &o) {
+            close();
+            fd_ = o.fd_;
+            name_ = o.name_;
+            o.fd_ = -1;
+        }
+        return *this;
+    }
+    ~CanSocket() { close(); }
+
+    // Opens a raw CAN socket on `ifname`, with error frames enabled (all classes).
+    CanError open(const char* ifname) {
+        close();
+        if (ifname == nullptr || std::strlen(ifname) == 0 || std::strlen(ifname) >= IFNAMSIZ)
+            return CanError::of(CanErrorKind::interface_down, ENODEV);
+        std::memset(name_.data(), 0, name_.size());
+        std::memcpy(name_.data(), ifname, std::strlen(ifname));
+        const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_CLOEXEC, CAN_RAW);
+        if (fd < 0) return CanError::of(errno == EAFNOSUPPORT || errno == EPROTONOSUPPORT ? CanErrorKind::interface_down : CanErrorKind::io_error, errno);
+        ifreq ifr{};
+        std::memcpy(ifr.ifr_name, name_.data(), IFNAMSIZ);
+        if (::ioctl(fd, SIOCGIFINDEX, &ifr) < 0) {
+            const int err = errno;
+            ::close(fd);
+            return CanError::of(CanErrorKind::interface_down, err);
+        }
+        sockaddr_can addr{};
+        addr.can_family = AF_CAN;
+        addr.can_ifindex = ifr.ifr_ifindex;
+        if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) {
+            const int err = errno;
+            ::close(fd);
+            return CanError::of(errno_kind(err), err);
+        }
+        const can_err_mask_t err_mask = CAN_ERR_MASK;
+        if (::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) < 0) {
+            const int err = errno;
+            ::close(fd);
+            return CanError::of(CanErrorKind::io_error, err);
+        }
+        fd_ = fd;
+        return {};
+    }
+
+    void close() {
+        if (fd_ >= 0) ::close(fd_);
+        fd_ = -1;
+    }
+
+    bool is_open() const { return fd_ >= 0; }
+    int fd() const { return fd_; }
+    const char* interface_name() const { return name_.data(); }
+
+    // Replaces the receive filters (an empty list receives nothing but error frames).
+    CanError set_filters(std::span<const CanFilter> filters) {
+        if (fd_ < 0) return CanError::of(CanErrorKind::io_error, EBADF);
+        std::array<can_filter, 16> raw{};
+        if (filters.size() > raw.size()) return CanError::of(CanErrorKind::io_error, EINVAL);
+        for (std::size_t i = 0; i < filters.size(); ++i) {
+            raw[i].can_id = filters[i].id | (filters[i].invert ? CAN_INV_FILTER : 0u);
+            raw[i].can_mask = filters[i].mask;
+        }
+        if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, raw.data(), static_cast<socklen_t>(filters.size() * sizeof(can_filter))) < 0)
+            return CanError::of(CanErrorKind::io_error, errno);
+        return {};
+    }
+
+    // Sends one frame (error frames too, for fault injection). ENOBUFS: bounded retry.
+    CanError send(const Frame& f) {
+        if (fd_ < 0) return CanError::of(CanErrorKind::interface_down, EBADF);
+        can_frame raw{};
+        if (f.error) {
+            raw.can_id = (f.id & CAN_ERR_MASK) | CAN_ERR_FLAG;
+        } else {
+            raw.can_id = f.id & (f.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+            if (f.extended) raw.can_id |= CAN_EFF_FLAG;
+            if (f.remote) raw.can_id |= CAN_RTR_FLAG;
+        }
+        raw.len = f.len > max_frame_len ? max_frame_len : f.len;
+        std::memcpy(raw.data, f.data.data(), max_frame_len);
+        const int fd = fd_;
+        return send_with_retry(
+            [fd, &raw]() -> int {
+                const ssize_t n = ::send(fd, &raw, sizeof raw, MSG_DONTWAIT);
+                if (n == static_cast<ssize_t>(sizeof raw)) return 0;
+                return n < 0 ? errno : EIO;
+            },
+            [fd](int ms) {
+                pollfd p{fd, POLLOUT, 0};
+                ::poll(&p, 1, ms);
+            },
+            enobufs_retries, enobufs_wait_ms);
+    }
+
+    // Waits up to `timeout_ms` (0: do not wait) for one frame.
+    RxResult receive(Frame& out, int timeout_ms) {
+        if (fd_ < 0) return {RxKind::failure, CanError::of(CanErrorKind::interface_down, EBADF)};
+        pollfd p{fd_, POLLIN, 0};
+        int r;
+        do r = ::poll(&p, 1, timeout_ms);
+        while (r < 0 && errno == EINTR);
+        if (r < 0) return {RxKind::failure, CanError::of(CanErrorKind::io_error, errno)};
+        if (r == 0) return {RxKind::timeout, CanError::of(CanErrorKind::timeout)};
+        can_frame raw{};
+        ssize_t n;
+        do n = ::recv(fd_, &raw, sizeof raw, MSG_DONTWAIT);
+        while (n < 0 && errno == EINTR);
+        if (n < 0) {
+            if (errno == EAGAIN || errno == EWOULDBLOCK) return {RxKind::timeout, CanError::of(CanErrorKind::timeout)};
+            return {RxKind::failure, CanError::of(errno_kind(errno), errno)};
+        }
+        if (n != static_cast<ssize_t>(sizeof raw)) return {RxKind::failure, CanError::of(CanErrorKind::io_error, EIO)};
+        out = Frame{};
+        out.error = (raw.can_id & CAN_ERR_FLAG) != 0;
+        out.extended = !out.error && (raw.can_id & CAN_EFF_FLAG) != 0;
+        out.remote = !out.error && (raw.can_id & CAN_RTR_FLAG) != 0;
+        out.id = raw.can_id & (out.error ? CAN_ERR_MASK : (out.extended ? CAN_EFF_MASK : CAN_SFF_MASK));
+        out.len = raw.len;
+        std::memcpy(out.data.data(), raw.data, max_frame_len);
+        if (out.error) return {RxKind::error_frame, decode_error_frame(out)};
+        return {RxKind::frame, {}};
+    }
+
+    // Whether the interface is administratively up and running (false when it is gone).
+    bool interface_up() const {
+        if (fd_ < 0) return false;
+        ifreq ifr{};
+        std::memcpy(ifr.ifr_name, name_.data(), IFNAMSIZ);
+        if (::ioctl(fd_, SIOCGIFFLAGS, &ifr) < 0) return false;
+        return (ifr.ifr_flags & IFF_UP) != 0;
+    }
+
+private:
+    int fd_ = -1;
+    std::array<char, IFNAMSIZ> name_{};
+};
+
+}  // namespace swarmbot::socketcan

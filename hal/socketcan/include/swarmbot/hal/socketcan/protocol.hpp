@@ -1,0 +1,239 @@
+#pragma once
+// The s-bot CAN protocol: the one message table from which the codec works and from which
+// hal/socketcan/sbot.dbc is generated (tests/socketcan checks the committed DBC against this
+// table through canmatrix, an independent DBC reader, so the two cannot drift apart).
+//
+// Classic CAN 2.0A, 11-bit identifiers, budgeted for 1 Mbit/s, one bus per robot. All signals
+// are Intel (little-endian) byte order; `start` is the bit position of the signal's least
+// significant bit (DBC "@1" numbering). physical = raw * factor + offset.
+//
+// Identifier plan (lower identifier = higher arbitration priority):
+//   0x010..0x01F  host -> boards: commands, then HOST_STATUS last (closes the host's tick)
+//   0x100..0x1FF  boards -> host: sensor data, one block of 16 identifiers per board
+//   0x701..0x707  boards -> host: heartbeat/status with error flags (CANopen-like 0x700+node),
+//                 each board sends it after its data, so it closes the board's tick
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "swarmbot/hal/socketcan/frame.hpp"
+
+namespace swarmbot::socketcan {
+
+// ---- nodes ------------------------------------------------------------------------------
+enum class Node : std::uint8_t { host = 0, traction, turret, gripper, proximity, leds, imu, camera };
+inline constexpr std::size_t node_count = 8;
+inline constexpr std::size_t board_count = 7;  // every node but the host, in Device order
+
+inline constexpr std::array<std::string_view, node_count> node_names{
+    "HOST", "TRACTION", "TURRET", "GRIPPER", "PROXIMITY", "LEDS", "IMU", "CAMERA"};
+inline constexpr std::array<std::string_view, node_count> node_comments{
+    "Main processor running SocketCanHAL and the controller",
+    "Traction board: two track motors (treels), measured track speeds",
+    "Turret board: rotation of the traction system relative to the turret",
+    "Gripper board: jaws, aperture, optical barrier, connection detector",
+    "Proximity board: 15 IR proximity sensors, 24 deg apart",
+    "LED board: 8 RGB LED groups around the ring, 45 deg apart",
+    "IMU board: 3-axis accelerometer",
+    "Camera board: omnidirectional camera, LED blobs and the target light"};
+
+constexpr std::uint8_t node_bit(Node n) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(n)); }
+inline constexpr std::uint8_t all_boards = 0xFE;
+
+// ---- value tables ---------------------------------------------------------------------------
+struct ValueName {
+    std::int32_t value;
+    std::string_view name;
+};
+
+inline constexpr std::array<ValueName, 4> colour_values{{{0, "off"}, {1, "red"}, {2, "green"}, {3, "blue"}}};
+inline constexpr std::array<ValueName, 3> gripper_command_values{{{0, "hold"}, {1, "open"}, {2, "close"}}};
+inline constexpr std::array<ValueName, 3> host_state_values{{{0, "inactive"}, {1, "active"}, {2, "safe_stop"}}};
+inline constexpr std::array<ValueName, 4> board_state_values{{{0, "booting"}, {1, "operational"}, {2, "safe_state"}, {3, "fault"}}};
+inline constexpr std::array<ValueName, 2> flag_values{{{0, "clear"}, {1, "set"}}};
+
+// ---- signals and messages ---------------------------------------------------------------------
+struct SignalSpec {
+    std::string_view name;
+    std::uint8_t start;   // LSB bit position, Intel numbering
+    std::uint8_t length;  // bits
+    bool is_signed;
+    double factor;
+    double offset;
+    double min;  // physical range; the codec clamps to it on encode, rejects outside it on decode
+    double max;
+    std::string_view unit;
+    std::string_view comment;
+    std::span<const ValueName> values{};
+};
+
+struct MessageSpec {
+    std::uint16_t id;
+    std::string_view name;
+    std::uint8_t dlc;
+    Node sender;
+    std::uint8_t receivers;  // node_bit() mask
+    std::uint16_t cycle_ms;  // GenMsgCycleTime
+    std::string_view comment;
+    std::span<const SignalSpec> signals;
+};
+
+inline constexpr double speed_factor = 0.0001;      // m/s per bit: 0.1 mm/s
+inline constexpr double speed_limit = 0.5;          // m/s, covers the s-bot's +-0.3 m/s with margin
+inline constexpr double angle_factor = 0.0001;      // rad per bit
+inline constexpr double angle_limit = 3.1416;       // rad, covers [-pi, pi)
+inline constexpr double turret_rate_limit = 3.0;    // rad/s
+inline constexpr double accel_factor = 0.001;       // m/s^2 per bit
+inline constexpr double accel_limit = 19.613;       // m/s^2, +-2 g
+inline constexpr double blob_bearing_factor = 0.0008;  // rad per bit (13-bit signed covers +-3.2768)
+inline constexpr double blob_distance_factor = 0.0003; // m per bit (11-bit unsigned covers 0..0.614)
+inline constexpr double blob_distance_limit = 0.6;     // m
+inline constexpr double aperture_factor = 0.0001;   // rad per bit
+
+// Commands (host -> boards)
+inline constexpr std::array<SignalSpec, 2> traction_cmd_signals{{
+    {"LeftSpeedCmd", 0, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Commanded speed of the left track, positive forward along the tracks' heading"},
+    {"RightSpeedCmd", 16, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Commanded speed of the right track"},
+}};
+inline constexpr std::array<SignalSpec, 1> turret_cmd_signals{{
+    {"TurretRotationCmd", 0, 16, true, angle_factor, 0.0, -turret_rate_limit, turret_rate_limit, "rad/s", "Commanded rotation speed of the tracks relative to the turret, counter-clockwise positive"},
+}};
+inline constexpr std::array<SignalSpec, 1> gripper_cmd_signals{{
+    {"GripperCmd", 0, 8, false, 1.0, 0.0, 0.0, 2.0, "", "Gripper command: hold the current aperture, open, or close", gripper_command_values},
+}};
+inline constexpr std::array<SignalSpec, 8> led_cmd_signals{{
+    {"Led0", 0, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 0 (gripper direction)", colour_values},
+    {"Led1", 2, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 1 (45 deg counter-clockwise)", colour_values},
+    {"Led2", 4, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 2 (90 deg)", colour_values},
+    {"Led3", 6, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 3 (135 deg)", colour_values},
+    {"Led4", 8, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 4 (180 deg)", colour_values},
+    {"Led5", 10, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 5 (225 deg)", colour_values},
+    {"Led6", 12, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 6 (270 deg)", colour_values},
+    {"Led7", 14, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 7 (315 deg)", colour_values},
+}};
+inline constexpr std::array<SignalSpec, 2> host_status_signals{{
+    {"HostTick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Host tick: in lockstep the board tick whose data the commands answer, else the host's own tick counter"},
+    {"HostState", 16, 8, false, 1.0, 0.0, 0.0, 2.0, "", "Host state", host_state_values},
+}};
+
+// Sensor data (boards -> host)
+inline constexpr std::array<SignalSpec, 2> traction_speed_signals{{
+    {"LeftSpeed", 0, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Measured speed of the left track"},
+    {"RightSpeed", 16, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Measured speed of the right track"},
+}};
+inline constexpr std::array<SignalSpec, 1> turret_angle_signals{{
+    {"TurretAngle", 0, 16, true, angle_factor, 0.0, -angle_limit, angle_limit, "rad", "Heading of the tracks relative to the turret, wrapped to [-pi, pi)"},
+}};
+inline constexpr std::array<SignalSpec, 3> gripper_state_signals{{
+    {"Aperture", 0, 16, false, aperture_factor, 0.0, 0.0, 1.0, "rad", "Gripper aperture: 1.0 open, 0.0 closed, about 0.30 on a gripped ring"},
+    {"ObjectBetweenJaws", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Optical barrier between the jaws is interrupted", flag_values},
+    {"Connected", 17, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The gripper holds another s-bot's ring", flag_values},
+}};
+
+#define SWARMBOT_SBOT_PROX(name, bit, what) \
+    {name, bit, 16, false, 1.0, 0.0, 0.0, 8191.0, "raw", "IR proximity reading (13-bit, 0..8191) of " what}
+inline constexpr std::array<SignalSpec, 4> proximity_a_signals{{
+    SWARMBOT_SBOT_PROX("Prox0", 0, "sensor 0 (gripper direction)"), SWARMBOT_SBOT_PROX("Prox1", 16, "sensor 1 (24 deg)"),
+    SWARMBOT_SBOT_PROX("Prox2", 32, "sensor 2 (48 deg)"), SWARMBOT_SBOT_PROX("Prox3", 48, "sensor 3 (72 deg)")}};
+inline constexpr std::array<SignalSpec, 4> proximity_b_signals{{
+    SWARMBOT_SBOT_PROX("Prox4", 0, "sensor 4 (96 deg)"), SWARMBOT_SBOT_PROX("Prox5", 16, "sensor 5 (120 deg)"),
+    SWARMBOT_SBOT_PROX("Prox6", 32, "sensor 6 (144 deg)"), SWARMBOT_SBOT_PROX("Prox7", 48, "sensor 7 (168 deg)")}};
+inline constexpr std::array<SignalSpec, 4> proximity_c_signals{{
+    SWARMBOT_SBOT_PROX("Prox8", 0, "sensor 8 (192 deg)"), SWARMBOT_SBOT_PROX("Prox9", 16, "sensor 9 (216 deg)"),
+    SWARMBOT_SBOT_PROX("Prox10", 32, "sensor 10 (240 deg)"), SWARMBOT_SBOT_PROX("Prox11", 48, "sensor 11 (264 deg)")}};
+inline constexpr std::array<SignalSpec, 3> proximity_d_signals{{
+    SWARMBOT_SBOT_PROX("Prox12", 0, "sensor 12 (288 deg)"), SWARMBOT_SBOT_PROX("Prox13", 16, "sensor 13 (312 deg)"),
+    SWARMBOT_SBOT_PROX("Prox14", 32, "sensor 14 (336 deg)")}};
+#undef SWARMBOT_SBOT_PROX
+
+inline constexpr std::array<SignalSpec, 3> imu_accel_signals{{
+    {"AccelX", 0, 16, true, accel_factor, 0.0, -accel_limit, accel_limit, "m/s^2", "Specific force along x (towards the gripper), turret frame"},
+    {"AccelY", 16, 16, true, accel_factor, 0.0, -accel_limit, accel_limit, "m/s^2", "Specific force along y (to the left), turret frame"},
+    {"AccelZ", 32, 16, true, accel_factor, 0.0, -accel_limit, accel_limit, "m/s^2", "Specific force along z (up); +g on flat ground at rest"},
+}};
+inline constexpr std::array<SignalSpec, 4> camera_light_signals{{
+    {"LightBearing", 0, 16, true, angle_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the target light, turret frame, [-pi, pi)"},
+    {"LightVisible", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The target light is seen", flag_values},
+    {"BlobCount", 17, 5, false, 1.0, 0.0, 0.0, 24.0, "", "Number of blobs in this camera list; CAMERA_BLOB frames 0..ceil(BlobCount/2)-1 follow"},
+    {"ListId", 24, 4, false, 1.0, 0.0, 0.0, 15.0, "", "Identifier of this camera list (board tick modulo 16); its CAMERA_BLOB frames carry the same"},
+}};
+inline constexpr std::array<SignalSpec, 9> camera_blob_signals{{
+    {"FrameIndex", 0, 4, false, 1.0, 0.0, 0.0, 11.0, "", "Sequence number of this frame within the camera list, 0-based, sent in order"},
+    {"ListId", 4, 4, false, 1.0, 0.0, 0.0, 15.0, "", "Camera list this frame belongs to (see CAMERA_LIGHT)"},
+    {"ColourA", 8, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of the first blob of this frame (never off)", colour_values},
+    {"BearingA", 10, 13, true, blob_bearing_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the first blob, turret frame, [-pi, pi)"},
+    {"DistanceA", 23, 11, false, blob_distance_factor, 0.0, 0.0, blob_distance_limit, "m", "Distance of the first blob from the observer's centre"},
+    {"ColourB", 34, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of the second blob; off only in the last frame of a list with an odd blob count", colour_values},
+    {"BearingB", 36, 13, true, blob_bearing_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the second blob"},
+    {"DistanceB", 49, 11, false, blob_distance_factor, 0.0, 0.0, blob_distance_limit, "m", "Distance of the second blob"},
+    {"FrameCount", 60, 4, false, 1.0, 0.0, 1.0, 12.0, "", "Number of CAMERA_BLOB frames in this camera list"},
+}};
+
+// Every board's heartbeat/status frame has the same layout.
+inline constexpr std::array<SignalSpec, 8> board_status_signals{{
+    {"Tick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Board tick counter of the data frames this status closes"},
+    {"ErrOverCurrent", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Motor or supply over-current", flag_values},
+    {"ErrOverTemperature", 17, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Board over temperature", flag_values},
+    {"ErrSensorFault", 18, 1, false, 1.0, 0.0, 0.0, 1.0, "", "A sensor of this board failed its self-check", flag_values},
+    {"ErrCommandTimeout", 19, 1, false, 1.0, 0.0, 0.0, 1.0, "", "No command from the host within the board's timeout: the board holds its safe state", flag_values},
+    {"ErrSupplyVoltage", 20, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Supply voltage out of range", flag_values},
+    {"ErrInternal", 21, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Internal firmware error", flag_values},
+    {"BoardState", 24, 8, false, 1.0, 0.0, 0.0, 3.0, "", "State of the board", board_state_values},
+}};
+inline constexpr std::uint8_t board_error_mask = 0x3F;  // ErrorFlags bits 16..21 as one byte (byte 2)
+
+// Indices into `messages` (kept in identifier order).
+enum class Msg : std::uint8_t {
+    traction_cmd = 0, turret_cmd, gripper_cmd, led_cmd, host_status,
+    traction_speed, turret_angle, gripper_state, proximity_a, proximity_b, proximity_c, proximity_d,
+    imu_accel, camera_light, camera_blob,
+    status_traction, status_turret, status_gripper, status_proximity, status_leds, status_imu, status_camera,
+};
+inline constexpr std::size_t message_count = 22;
+
+inline constexpr std::uint16_t status_id_base = 0x700;  // + node number
+
+inline constexpr std::array<MessageSpec, message_count> messages{{
+    {0x010, "TRACTION_CMD", 4, Node::host, node_bit(Node::traction), 100, "Track speed commands", traction_cmd_signals},
+    {0x011, "TURRET_CMD", 2, Node::host, node_bit(Node::turret), 100, "Turret rotation command", turret_cmd_signals},
+    {0x012, "GRIPPER_CMD", 1, Node::host, node_bit(Node::gripper), 100, "Gripper command", gripper_cmd_signals},
+    {0x013, "LED_CMD", 2, Node::host, node_bit(Node::leds), 100, "Colours of the 8 LED groups", led_cmd_signals},
+    {0x01F, "HOST_STATUS", 3, Node::host, all_boards, 100, "Host heartbeat, sent after the tick's commands; in lockstep it tells the emulator that this robot's commands for a tick are complete", host_status_signals},
+    {0x100, "TRACTION_SPEED", 4, Node::traction, node_bit(Node::host), 100, "Measured track speeds", traction_speed_signals},
+    {0x110, "TURRET_ANGLE", 2, Node::turret, node_bit(Node::host), 100, "Turret angle", turret_angle_signals},
+    {0x120, "GRIPPER_STATE", 3, Node::gripper, node_bit(Node::host), 100, "Gripper aperture and sensors", gripper_state_signals},
+    {0x130, "PROXIMITY_A", 8, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 0..3", proximity_a_signals},
+    {0x131, "PROXIMITY_B", 8, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 4..7", proximity_b_signals},
+    {0x132, "PROXIMITY_C", 8, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 8..11", proximity_c_signals},
+    {0x133, "PROXIMITY_D", 6, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 12..14", proximity_d_signals},
+    {0x140, "IMU_ACCEL", 6, Node::imu, node_bit(Node::host), 100, "Accelerometer, turret frame", imu_accel_signals},
+    {0x160, "CAMERA_LIGHT", 4, Node::camera, node_bit(Node::host), 100, "Target light and the header of a camera blob list", camera_light_signals},
+    {0x161, "CAMERA_BLOB", 8, Node::camera, node_bit(Node::host), 100, "Two blobs of a camera list (sent ceil(BlobCount/2) times per tick, FrameIndex in order)", camera_blob_signals},
+    {0x701, "STATUS_TRACTION", 4, Node::traction, node_bit(Node::host), 100, "Traction board heartbeat and error flags", board_status_signals},
+    {0x702, "STATUS_TURRET", 4, Node::turret, node_bit(Node::host), 100, "Turret board heartbeat and error flags", board_status_signals},
+    {0x703, "STATUS_GRIPPER", 4, Node::gripper, node_bit(Node::host), 100, "Gripper board heartbeat and error flags", board_status_signals},
+    {0x704, "STATUS_PROXIMITY", 4, Node::proximity, node_bit(Node::host), 100, "Proximity board heartbeat and error flags", board_status_signals},
+    {0x705, "STATUS_LEDS", 4, Node::leds, node_bit(Node::host), 100, "LED board heartbeat and error flags", board_status_signals},
+    {0x706, "STATUS_IMU", 4, Node::imu, node_bit(Node::host), 100, "IMU board heartbeat and error flags", board_status_signals},
+    {0x707, "STATUS_CAMERA", 4, Node::camera, node_bit(Node::host), 100, "Camera board heartbeat and error flags", board_status_signals},
+}};
+
+constexpr const MessageSpec& spec(Msg m) { return messages[static_cast<std::size_t>(m)]; }
+
+// Index of the message with identifier `id`, or message_count when unknown.
+constexpr std::size_t message_index(std::uint32_t id) {
+    for (std::size_t i = 0; i < messages.size(); ++i)
+        if (messages[i].id == id) return i;
+    return message_count;
+}
+
+inline constexpr std::size_t max_blob_frames = 12;  // 24 blobs, two per frame
+inline constexpr std::size_t command_frame_count = 5;
+// Largest number of frames the boards send in one tick (every board, a full blob list).
+inline constexpr std::size_t sensor_data_frame_count = 9;  // traction, turret, gripper, 4 proximity, imu, camera light
+inline constexpr std::size_t max_sensor_frames = sensor_data_frame_count + max_blob_frames + board_count;
+
+}  // namespace swarmbot::socketcan

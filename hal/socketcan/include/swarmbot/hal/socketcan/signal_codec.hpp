@@ -1,0 +1,101 @@
+#pragma once
+// Generic signal packing driven by the message table: raw bits <-> physical values.
+// No allocation, no exceptions; constexpr where the language allows.
+
+#include <cmath>
+#include <cstdint>
+
+#include "swarmbot/hal/socketcan/frame.hpp"
+#include "swarmbot/hal/socketcan/protocol.hpp"
+
+namespace swarmbot::socketcan {
+
+// The frame's data as one little-endian 64-bit word (Intel byte order).
+constexpr std::uint64_t frame_word(const Frame& f) {
+    std::uint64_t w = 0;
+    for (std::size_t i = 0; i < max_frame_len; ++i) w |= static_cast<std::uint64_t>(f.data[i]) << (8 * i);
+    return w;
+}
+constexpr void set_frame_word(Frame& f, std::uint64_t w) {
+    for (std::size_t i = 0; i < max_frame_len; ++i) f.data[i] = static_cast<std::uint8_t>(w >> (8 * i));
+}
+
+constexpr std::uint64_t signal_mask(const SignalSpec& s) { return (std::uint64_t{1} << s.length) - 1; }
+
+// Raw value of a signal, sign-extended when the signal is signed.
+constexpr std::int64_t get_raw(const Frame& f, const SignalSpec& s) {
+    const std::uint64_t bits = (frame_word(f) >> s.start) & signal_mask(s);
+    if (s.is_signed && (bits >> (s.length - 1)) & 1u) return static_cast<std::int64_t>(bits | ~signal_mask(s));
+    return static_cast<std::int64_t>(bits);
+}
+constexpr void set_raw(Frame& f, const SignalSpec& s, std::int64_t raw) {
+    const std::uint64_t mask = signal_mask(s) << s.start;
+    const std::uint64_t w = (frame_word(f) & ~mask) | ((static_cast<std::uint64_t>(raw) << s.start) & mask);
+    set_frame_word(f, w);
+}
+
+// Smallest and largest raw values whose physical value lies in [min, max]. The small epsilon
+// absorbs the binary representation of decimal factors (0.0001 * 5000 must count as 0.5).
+constexpr double raw_epsilon = 1e-6;
+constexpr std::int64_t ceil_to_int(double x) {
+    const auto t = static_cast<std::int64_t>(x);
+    return (static_cast<double>(t) < x) ? t + 1 : t;
+}
+constexpr std::int64_t floor_to_int(double x) {
+    const auto t = static_cast<std::int64_t>(x);
+    return (static_cast<double>(t) > x) ? t - 1 : t;
+}
+constexpr std::int64_t raw_min(const SignalSpec& s) { return ceil_to_int((s.min - s.offset) / s.factor - raw_epsilon); }
+constexpr std::int64_t raw_max(const SignalSpec& s) { return floor_to_int((s.max - s.offset) / s.factor + raw_epsilon); }
+
+constexpr bool raw_in_range(const SignalSpec& s, std::int64_t raw) { return raw >= raw_min(s) && raw <= raw_max(s); }
+
+constexpr double physical_from_raw(const SignalSpec& s, std::int64_t raw) {
+    return static_cast<double>(raw) * s.factor + s.offset;
+}
+
+// Physical -> raw: rounded to the nearest step and saturated to the signal's range (a command
+// beyond the range is limited, not wrapped). NaN encodes as the raw value nearest to 0.
+inline std::int64_t raw_from_physical(const SignalSpec& s, double physical) {
+    std::int64_t lo = raw_min(s), hi = raw_max(s);
+    double r = (physical - s.offset) / s.factor;
+    if (std::isnan(r)) r = -s.offset / s.factor;
+    if (!(r > static_cast<double>(lo))) return lo;
+    if (!(r < static_cast<double>(hi))) return hi;
+    std::int64_t v = static_cast<std::int64_t>(std::llround(r));
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+inline void set_physical(Frame& f, const SignalSpec& s, double physical) { set_raw(f, s, raw_from_physical(s, physical)); }
+constexpr double get_physical(const Frame& f, const SignalSpec& s) { return physical_from_raw(s, get_raw(f, s)); }
+
+// ---- the table is checked when this header is compiled ---------------------------------------
+namespace detail {
+constexpr bool signal_fits(const MessageSpec& m, const SignalSpec& s) {
+    if (s.length == 0 || s.length > 32 || s.start + s.length > m.dlc * 8u) return false;
+    if (!(s.factor > 0.0) || !(s.min <= s.max)) return false;
+    const std::int64_t lo = s.is_signed ? -(std::int64_t{1} << (s.length - 1)) : 0;
+    const std::int64_t hi = s.is_signed ? (std::int64_t{1} << (s.length - 1)) - 1 : (std::int64_t{1} << s.length) - 1;
+    return raw_min(s) >= lo && raw_max(s) <= hi && raw_min(s) <= raw_max(s);
+}
+constexpr bool table_is_consistent() {
+    for (std::size_t i = 0; i < messages.size(); ++i) {
+        const auto& m = messages[i];
+        if (m.id > 0x7FF || m.dlc > max_frame_len) return false;
+        if (i > 0 && !(messages[i - 1].id < m.id)) return false;  // sorted, unique
+        std::uint64_t used = 0;
+        for (const auto& s : m.signals) {
+            if (!signal_fits(m, s)) return false;
+            const std::uint64_t mask = signal_mask(s) << s.start;
+            if (used & mask) return false;  // overlapping signals
+            used |= mask;
+        }
+    }
+    return true;
+}
+}  // namespace detail
+static_assert(detail::table_is_consistent(), "s-bot CAN message table: a signal overflows its frame, its bit width, or overlaps another");
+static_assert(spec(Msg::status_camera).id == status_id_base + static_cast<unsigned>(Node::camera));
+static_assert(spec(Msg::status_traction).id == status_id_base + static_cast<unsigned>(Node::traction));
+
+}  // namespace swarmbot::socketcan

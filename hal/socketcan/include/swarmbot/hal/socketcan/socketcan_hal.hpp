@@ -1,0 +1,217 @@
+#pragma once
+// SocketCanHAL: the s-bot's boards over one SocketCAN interface, as an SBotHAL.
+//
+// Per tick: read() drains the socket (bounded: at most `max_frames_per_read` frames and, in
+// lockstep, at most `lockstep_timeout_ms` of waiting), feeds the SnapshotAssembler and reports
+// missing/stale/failing devices and bus problems in its HalStatus; write() sends the command
+// frames and HOST_STATUS. Nothing here throws or allocates. Lifecycle: configure() opens the
+// socket, activate() and deactivate() command the safe state.
+//
+// Faults: bus-off latches (no transmission) until a "restarted" error frame or
+// recover_bus_off(); an interface that goes down (ENETDOWN/ENODEV) latches interface_down
+// until the interface is up again (the socket is reopened when the interface was removed).
+// While read() reports a fault, write() sends the safe state instead of the given commands
+// (defence in depth: the controller is expected to do the same).
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <ctime>
+
+#include <net/if.h>
+
+#include "swarmbot/hal.hpp"
+#include "swarmbot/hal/socketcan/can_socket.hpp"
+#include "swarmbot/hal/socketcan/codec.hpp"
+#include "swarmbot/hal/socketcan/snapshot_assembler.hpp"
+
+namespace swarmbot::socketcan {
+
+struct SocketCanConfig {
+    AssemblerConfig assembler{};
+    // Lockstep (deterministic runs against the board emulator): read() waits until every
+    // board's status frame of one tick arrived, at most lockstep_timeout_ms, and HOST_STATUS
+    // echoes that tick. Otherwise read() only drains what is already queued.
+    bool lockstep = false;
+    int lockstep_timeout_ms = 200;
+    int max_frames_per_read = 256;
+    bool safe_state_on_fault = true;
+};
+
+class SocketCanHAL {
+public:
+    explicit SocketCanHAL(const char* interface_name, SocketCanConfig cfg = {}) : cfg_(cfg), assembler_(cfg.assembler) {
+        const std::size_t n = interface_name ? std::strlen(interface_name) : 0;
+        std::memcpy(ifname_.data(), interface_name, n < ifname_.size() - 1 ? n : ifname_.size() - 1);
+    }
+
+    HalStatus configure() {
+        const CanError e = open_socket();
+        if (!e.ok()) {
+            last_error_ = e;
+            return status_ = HalStatus::failed(e.kind == CanErrorKind::interface_down ? HalError::interface_down : HalError::io_error);
+        }
+        if (state_ == Lifecycle::unconfigured) state_ = Lifecycle::inactive;
+        return status_ = HalStatus::good();
+    }
+
+    HalStatus activate() {
+        if (state_ == Lifecycle::unconfigured) return status_ = HalStatus::failed(HalError::not_configured);
+        state_ = Lifecycle::active;
+        return status_ = send_commands(ActuatorCommands::safe(), HostState::inactive);
+    }
+
+    HalStatus deactivate() {
+        if (state_ == Lifecycle::unconfigured) return status_ = HalStatus::failed(HalError::not_configured);
+        const HalStatus s = send_commands(ActuatorCommands::safe(), HostState::inactive);
+        state_ = Lifecycle::inactive;
+        return status_ = s;
+    }
+
+    HalStatus read(SensorSnapshot& out) {
+        if (state_ != Lifecycle::active) return status_ = HalStatus::failed(state_ == Lifecycle::unconfigured ? HalError::not_configured : HalError::not_active);
+        cycle_bus_error_ = false;
+        if (interface_down_) try_recover_interface();
+        if (!interface_down_) drain();
+        assembler_.build(out);
+        if (cfg_.lockstep && assembler_.tick_complete()) board_tick_ = assembler_.board_tick(Device::camera);
+        HalStatus s = HalStatus::good();
+        if (interface_down_) s = HalStatus::failed(HalError::interface_down);
+        else if (bus_off_) s = HalStatus::failed(HalError::bus_off);
+        else if (const HalStatus h = assembler_.health(); !h.ok()) s = h;
+        else if (cycle_bus_error_) s = HalStatus::degraded(HalError::bus_error, Device::traction);
+        assembler_.advance();
+        return status_ = s;
+    }
+
+    HalStatus write(const ActuatorCommands& commands) {
+        if (state_ != Lifecycle::active) return HalStatus::failed(state_ == Lifecycle::unconfigured ? HalError::not_configured : HalError::not_active);
+        if (cfg_.safe_state_on_fault && status_.is_fault()) {
+            const HalStatus s = send_commands(ActuatorCommands::safe(), HostState::safe_stop);
+            if (!s.ok()) status_ = s;
+            return s;
+        }
+        const HalStatus s = send_commands(commands, HostState::active);
+        if (!s.ok()) status_ = s;
+        return s;
+    }
+
+    HalStatus status() const { return status_; }
+
+    // ---- diagnostics ----
+    const MalformedCounts& malformed() const { return assembler_.malformed(); }
+    const SnapshotAssembler& assembler() const { return assembler_; }
+    const CanError& last_can_error() const { return last_error_; }
+    std::uint32_t error_frame_count() const { return error_frames_; }
+    bool bus_off() const { return bus_off_; }
+    bool interface_down() const { return interface_down_; }
+    // Clears the bus-off latch after the controller was restarted out of band.
+    void recover_bus_off() { bus_off_ = false; }
+    std::uint16_t host_tick() const { return host_tick_; }
+    const char* interface_name() const { return ifname_.data(); }
+    const SocketCanConfig& config() const { return cfg_; }
+
+private:
+    enum class Lifecycle : std::uint8_t { unconfigured, inactive, active };
+
+    CanError open_socket() {
+        CanError e = socket_.open(ifname_.data());
+        if (!e.ok()) return e;
+        // Everything but the host's own command range (0x000..0x0FF), so that unknown
+        // identifiers from the boards' side are seen and counted.
+        const std::array<CanFilter, 1> filters{{{0x000, 0x700, true}}};
+        return socket_.set_filters(filters);
+    }
+
+    static long now_ms() {
+        timespec ts{};
+        ::clock_gettime(CLOCK_MONOTONIC, &ts);
+        return static_cast<long>(ts.tv_sec) * 1000L + ts.tv_nsec / 1000000L;
+    }
+
+    void drain() {
+        const long deadline = now_ms() + (cfg_.lockstep ? cfg_.lockstep_timeout_ms : 0);
+        for (int i = 0; i < cfg_.max_frames_per_read; ++i) {
+            int wait = 0;
+            if (cfg_.lockstep) {
+                if (assembler_.tick_complete()) return;
+                const long left = deadline - now_ms();
+                wait = left > 0 ? static_cast<int>(left) : 0;
+            }
+            Frame f;
+            const RxResult r = socket_.receive(f, wait);
+            switch (r.kind) {
+                case RxKind::frame: assembler_.feed(f); break;
+                case RxKind::error_frame: on_error_frame(r.error); break;
+                case RxKind::timeout: return;
+                case RxKind::failure: on_failure(r.error); return;
+            }
+        }
+    }
+
+    void on_error_frame(const CanError& e) {
+        ++error_frames_;
+        last_error_ = e;
+        if (e.has(CanErrorKind::bus_off)) bus_off_ = true;
+        else if (e.has(CanErrorKind::restarted)) bus_off_ = false;
+        if (e.kind != CanErrorKind::restarted) cycle_bus_error_ = true;
+    }
+
+    void on_failure(const CanError& e) {
+        last_error_ = e;
+        if (e.kind == CanErrorKind::interface_down) {
+            interface_down_ = true;
+            if (e.sys_errno == ENODEV || e.sys_errno == ENXIO) socket_.close();  // unbound: reopen later
+        }
+    }
+
+    void try_recover_interface() {
+        if (!socket_.is_open()) {
+            if (!open_socket().ok()) {
+                socket_.close();
+                return;
+            }
+        }
+        if (socket_.interface_up()) interface_down_ = false;
+    }
+
+    HalStatus send_commands(const ActuatorCommands& c, HostState state) {
+        if (bus_off_) return HalStatus::failed(HalError::bus_off);
+        if (interface_down_) {
+            try_recover_interface();
+            if (interface_down_) return HalStatus::failed(HalError::interface_down);
+        }
+        const std::uint16_t tick = cfg_.lockstep ? board_tick_ : host_tick_;
+        const CommandFrames frames = encode_commands(c, tick, state);
+        if (state != HostState::inactive) ++host_tick_;
+        for (const Frame& f : frames) {
+            const CanError e = socket_.send(f);
+            if (e.ok()) continue;
+            last_error_ = e;
+            switch (e.kind) {
+                case CanErrorKind::interface_down: on_failure(e); return HalStatus::failed(HalError::interface_down);
+                case CanErrorKind::tx_queue_full: return HalStatus::failed(HalError::transmit_failed);
+                default: return HalStatus::failed(HalError::io_error);
+            }
+        }
+        return HalStatus::good();
+    }
+
+    SocketCanConfig cfg_;
+    std::array<char, IFNAMSIZ> ifname_{};
+    CanSocket socket_;
+    SnapshotAssembler assembler_;
+    Lifecycle state_ = Lifecycle::unconfigured;
+    HalStatus status_ = HalStatus::failed(HalError::not_configured);
+    CanError last_error_{};
+    std::uint32_t error_frames_ = 0;
+    bool bus_off_ = false;
+    bool interface_down_ = false;
+    bool cycle_bus_error_ = false;
+    std::uint16_t host_tick_ = 0;
+    std::uint16_t board_tick_ = 0;
+};
+
+static_assert(swarmbot::SBotHAL<SocketCanHAL>);
+
+}  // namespace swarmbot::socketcan

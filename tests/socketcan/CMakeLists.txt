@@ -1,0 +1,33 @@
+# Unit tests of the SocketCAN backend: codec, table vs DBC (canmatrix), error decoding,
+# snapshot assembly; bench_can (label bench).
+add_executable(can_tool can_tool.cpp)
+target_link_libraries(can_tool PRIVATE swarmbot::hal_socketcan)
+target_include_directories(can_tool PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+swarmbot_warnings(can_tool)
+set_target_properties(can_tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
+
+swarmbot_catch_test(test_socketcan LABEL unit
+  SOURCES test_codec.cpp test_can_error.cpp test_snapshot_assembler.cpp test_socketcan_hal.cpp
+  LIBS swarmbot::hal_socketcan)
+target_include_directories(test_socketcan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The committed DBC is exactly what the table generates (regenerate: can_tool dbc > sbot.dbc).
+add_test(NAME socketcan_dbc_up_to_date
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:can_tool> -DDBC=${SWARMBOT_SBOT_DBC}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_dbc.cmake)
+set_tests_properties(socketcan_dbc_up_to_date PROPERTIES LABELS unit)
+
+# canmatrix (Debian python3-canmatrix, seen by /usr/bin/python3) reads sbot.dbc independently:
+# every message and signal matches the table, and the codec's frames decode to the same values.
+set(SWARMBOT_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python that sees Debian's python3-canmatrix")
+add_test(NAME socketcan_dbc_canmatrix
+  COMMAND ${SWARMBOT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_dbc.py
+          --dbc ${SWARMBOT_SBOT_DBC} --tool $<TARGET_FILE:can_tool>)
+set_tests_properties(socketcan_dbc_canmatrix PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+add_executable(bench_can bench_can.cpp)
+target_link_libraries(bench_can PRIVATE swarmbot::hal_socketcan)
+target_include_directories(bench_can PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+swarmbot_warnings(bench_can)
+add_test(NAME bench_can COMMAND bench_can --ticks 20000)
+set_tests_properties(bench_can PROPERTIES LABELS bench TIMEOUT 120)
