@@ -53,6 +53,9 @@ struct Parameters {
 
     // ---- Assembly Seed ----
     float seed_timeout = 3.0f;  // s; seed: red seen within 3 s of entry -> back to Aggregate
+    // Red seen this soon after entry is a competing seed (see AssemblySeed); later red is an
+    // s-bot that assembled to this seed. Our choice: two seeds see each other within 1-2 ticks.
+    float competing_seed_window = 1.0f;  // s
 
     // ---- Self Assemble ----
     float grasp_max_distance = 0.09f;           // m; red LED this near in front...

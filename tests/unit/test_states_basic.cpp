@@ -224,11 +224,11 @@ TEST_CASE("Assembly Seed: two nearby seeds see each other's red within 3 s and b
         // Each sees the other's LEDs from the previous tick.
         a.percepts = light_ahead();
         b.percepts = light_ahead();
-        if (b.all_leds(Colour::red)) see(a.percepts.red, 0.0f, 0.06f);
-        if (a.all_leds(Colour::red)) see(b.percepts.red, pi, 0.06f);
+        if (b.all_leds(Colour::red)) see(a.percepts.red, 0.0f, 0.075f);
+        if (a.all_leds(Colour::red)) see(b.percepts.red, pi, 0.075f);
         if (i == 0) {  // on the first tick neither has lit its LEDs yet
-            see(a.percepts.red, 0.0f, 0.06f);
-            see(b.percepts.red, pi, 0.06f);
+            see(a.percepts.red, 0.0f, 0.075f);
+            see(b.percepts.red, pi, 0.075f);
         }
         a.step();
         b.step();
@@ -237,6 +237,19 @@ TEST_CASE("Assembly Seed: two nearby seeds see each other's red within 3 s and b
     CHECK(b.in<Aggregate<B>>());
     CHECK_FALSE(a.memory.seeded);
     CHECK_FALSE(b.memory.seeded);
+}
+
+TEST_CASE("Assembly Seed: red appearing after the competing-seed window is an assembled s-bot") {
+    StateHarness<B> h;
+    h.start_in<AssemblySeed<B>>();
+    h.percepts = light_ahead();
+    see(h.percepts.green, 0.3f, 0.07f);
+    const int window = static_cast<int>(std::lround(h.params.competing_seed_window / h.params.control_period));
+    h.step(window);
+    see(h.percepts.red, 0.3f, 0.07f);  // the neighbour gripped this seed and turned red
+    h.step(5);
+    CHECK(h.in<AssemblySeed<B>>());
+    CHECK(h.all_leds(Colour::red));
 }
 
 TEST_CASE("Assembly Seed: red seen only after the timeout does not revert (it is an assembling s-bot's)") {

@@ -11,6 +11,7 @@
 #include "swarmbot/behaviours.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/hsm/machine.hpp"
+#include "swarmbot/coordination/lead.hpp"
 #include "swarmbot/states/connected_phototaxis.hpp"
 
 namespace swarmbot {
@@ -54,7 +55,7 @@ struct FollowerResponsivePhototaxis {
             ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
             return;
         }
-        if (p.hill_detected || (p.green.seen && p.green.distance < c.params.neighbour_range)) {
+        if (p.hill_detected || coordination::retreat_signalled(p, c.params)) {
             ctl.template transit<FollowerAntiPhototaxis<X>>();
             return;
         }

@@ -29,6 +29,13 @@ namespace coordination {
 inline bool orientation_appropriate(float axis_bearing, float uphill_bearing, const Parameters& prm) {
     return axis_difference(axis_bearing, uphill_bearing) <= prm.orientation_tolerance;
 }
+// A neighbouring s-bot signals retreat: it shows green and no red. (An s-bot still in Rotate
+// shows red and green; taking that for a retreat would restart the cycle the moment it ends.)
+inline bool retreat_signalled(const Percepts& p, const Parameters& prm) {
+    const bool green_near = p.green.seen && p.green.distance < prm.neighbour_range;
+    const bool red_near = p.red.seen && p.red.distance < prm.neighbour_range;
+    return green_near && !red_near;
+}
 // Lead, in Rotate: signed angle (turret frame) by which the swarm-bot must turn so that the
 // followers lie on the side away from the remembered hill (the lead then meets it first).
 inline float lead_rotation_error(const Percepts& p, const Memory& m) {
@@ -52,7 +59,7 @@ struct LeadResponsivePhototaxis {
         const Percepts& p = c.percepts;
         behaviours::set_leds(c.command, Colour::red);
         c.command.gripper = GripperCommand::hold;
-        if (p.green.seen && p.green.distance < c.params.neighbour_range && p.neighbours_seen) {
+        if (coordination::retreat_signalled(p, c.params) && p.neighbours_seen) {
             c.memory.hill_relative_to_light = wrap_angle(p.neighbour_bearing - p.light_bearing);
             c.memory.hill_remembered = true;
             ctl.template transit<LeadAntiPhototaxis<X>>();
