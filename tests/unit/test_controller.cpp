@@ -1,0 +1,106 @@
+// Controller<Strategy, HAL>: the tick, the seeded RNG, and the fault escape to Safe Stop.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "swarmbot/controller.hpp"
+
+using namespace swarmbot;
+
+namespace {
+// A scriptable HAL: hands out `next` as the snapshot, records every command.
+struct ScriptHal {
+    SensorSnapshot next{};
+    HalStatus read_status{};
+    ActuatorCommands last{};
+    int writes = 0;
+    bool active = false;
+    HalStatus configure() { return {}; }
+    HalStatus activate() {
+        active = true;
+        last = ActuatorCommands::safe();
+        return {};
+    }
+    HalStatus deactivate() {
+        active = false;
+        last = ActuatorCommands::safe();
+        return {};
+    }
+    HalStatus read(SensorSnapshot& s) {
+        s = next;
+        return read_status;
+    }
+    HalStatus write(const ActuatorCommands& c) {
+        last = c;
+        ++writes;
+        return {};
+    }
+    HalStatus status() const { return {}; }
+};
+static_assert(SBotHAL<ScriptHal>);
+using B = strategies::Basic;
+}  // namespace
+
+TEST_CASE("Controller: one tick reads, perceives, updates the machine and writes the commands") {
+    ScriptHal hal;
+    hal.next.camera.light_bearing = 0.0f;
+    Controller<B, ScriptHal> c(hal, 1);
+    REQUIRE(c.start().ok());
+    CHECK(hal.active);
+    CHECK(c.machine().is<IndependentPhototaxis<B>>());
+    CHECK(c.tick().ok());
+    CHECK(hal.writes == 1);
+    CHECK(hal.last.left_track_speed > 0.0f);
+    CHECK(hal.last.leds[0] == Colour::blue);
+    CHECK(c.percepts().light_visible);
+    CHECK(c.ticks() == 1);
+}
+
+TEST_CASE("Controller: stale data or a HAL fault -> Safe Stop with the safe command, resume when fresh") {
+    ScriptHal hal;
+    Controller<B, ScriptHal> c(hal, 1);
+    c.start();
+    c.tick();
+    REQUIRE(hal.last.left_track_speed > 0.0f);
+    hal.next.age[static_cast<std::size_t>(Device::camera)] = 0.5f;  // older than stale_after
+    HalStatus s = c.tick();
+    CHECK(s.error == HalError::stale_data);
+    CHECK(s.device == Device::camera);
+    CHECK(c.safe_stopped());
+    CHECK(c.machine().is<SafeStop>());
+    CHECK(hal.last.left_track_speed == 0.0f);
+    CHECK(hal.last.turret_rotation_speed == 0.0f);
+    CHECK(hal.last.gripper == GripperCommand::hold);
+    CHECK(hal.last.leds[3] == Colour::off);
+    hal.next.age[static_cast<std::size_t>(Device::camera)] = 0.0f;
+    c.tick();
+    CHECK_FALSE(c.safe_stopped());
+    CHECK(c.machine().is<IndependentPhototaxis<B>>());
+    CHECK(hal.last.left_track_speed > 0.0f);
+    hal.read_status = HalStatus::failed(HalError::bus_off);
+    CHECK(c.tick().error == HalError::bus_off);
+    CHECK(c.safe_stopped());
+    hal.read_status = {};
+    hal.next.age[0] = std::nanf("");  // NaN age counts as stale
+    c.tick();
+    CHECK(c.safe_stopped());
+}
+
+TEST_CASE("Controller: the RNG is seeded, so the same seed gives the same run") {
+    auto run = [](std::uint64_t seed) {
+        ScriptHal hal;
+        hal.next.camera.light_visible = false;  // nothing seen: Aggregate random-walks
+        Controller<strategies::Preemptive, ScriptHal> c(hal, seed);
+        c.start();
+        float sum = 0.0f;
+        for (int i = 0; i < 300; ++i) {
+            c.tick();
+            sum += hal.last.left_track_speed * static_cast<float>(i % 7 + 1);
+        }
+        return sum;
+    };
+    CHECK(run(5) == run(5));
+    CHECK(run(5) != run(6));
+    CHECK(controller_seed(1, 0) != controller_seed(1, 1));
+    CHECK(controller_seed(1, 0) != controller_seed(2, 0));
+}

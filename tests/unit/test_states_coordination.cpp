@@ -1,0 +1,240 @@
+// Connected coordination's lead and follower extensions (Figure 9), from scripted percepts.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "state_harness.hpp"
+
+using namespace swarmbot;
+using swarmbot::testing::StateHarness;
+using swarmbot::testing::see;
+using swarmbot::testing::light_ahead;
+using C = strategies::Coordination;
+using LeadResponsive = LeadResponsivePhototaxis<C>;
+using FollowerResponsive = FollowerResponsivePhototaxis<C>;
+
+namespace {
+// A follower's gripped neighbour seen in front: LEDs of `left` colour at +20 deg, `right` at -20 deg.
+void gripped_shows(Percepts& p, Colour left, Colour right) {
+    auto mark = [&](Colour c, bool is_left) {
+        ColourPercept& cp = c == Colour::red ? p.red : c == Colour::green ? p.green : p.blue;
+        see(cp, is_left ? 0.35f : -0.35f, 0.07f);
+        cp.gripped_seen = true;
+        (is_left ? cp.gripped_left : cp.gripped_right) = true;
+        (is_left ? cp.front_left : cp.front_right) = true;
+    };
+    mark(left, true);
+    mark(right, false);
+}
+void on_hill(Percepts& p, float uphill_bearing, float deg = 30.0f) {
+    p.inclination = deg_to_rad(deg);
+    p.uphill_bearing = uphill_bearing;
+    p.hill_detected = true;
+    p.topple_danger = true;
+}
+void follower_at(Percepts& p, float bearing) {
+    p.neighbours_seen = true;
+    p.neighbour_bearing = bearing;
+    see(p.red, bearing, 0.07f);
+}
+}  // namespace
+
+TEST_CASE("Wait: the s-bot that seeded continues as the lead, any other as a follower") {
+    StateHarness<C> lead, follower;
+    lead.memory.seeded = true;
+    lead.start_in<Wait<C>>();
+    follower.start_in<Wait<C>>();
+    lead.percepts = follower.percepts = light_ahead();
+    lead.step();
+    follower.step();
+    CHECK(lead.in<LeadResponsive>());
+    CHECK(lead.in<LeadSbot<C>>());
+    CHECK(follower.in<FollowerResponsive>());
+    CHECK(follower.in<FollowerSbot<C>>());
+    static_assert(!strategy_machine<C>::contains<ConnectedPhototaxis<C, BaseRole>>);
+}
+
+TEST_CASE("Lead Responsive Phototaxis: red, collective phototaxis with the tracks towards the light") {
+    StateHarness<C> h;
+    h.start_in<LeadResponsive>();
+    h.percepts = light_ahead(0.5f);
+    follower_at(h.percepts, pi);
+    h.step();
+    CHECK(h.all_leds(Colour::red));
+    CHECK(h.command.turret_rotation_speed > 0.0f);
+    CHECK(h.in<LeadResponsive>());
+}
+
+TEST_CASE("Lead Responsive Phototaxis: hill met with the axis perpendicular to the ridge -> Connected Phototaxis (blue)") {
+    StateHarness<C> h;
+    h.start_in<LeadResponsive>();
+    h.percepts = light_ahead(0.0f);
+    follower_at(h.percepts, pi);                       // followers behind, axis along x
+    on_hill(h.percepts, deg_to_rad(15.0f));             // uphill 15 deg off the axis: within 20
+    h.step();
+    REQUIRE(h.in<ConnectedPhototaxis<C, LeadRole>>());
+    h.step();
+    CHECK(h.all_leds(Colour::blue));
+    CHECK_FALSE(h.memory.hill_remembered);
+    on_hill(h.percepts, deg_to_rad(80.0f));  // no further checks
+    h.step(20);
+    CHECK(h.in<ConnectedPhototaxis<C, LeadRole>>());
+}
+
+TEST_CASE("Lead Responsive Phototaxis: hill met badly oriented -> remember it relative to the light -> Anti Phototaxis") {
+    StateHarness<C> h;
+    h.start_in<LeadResponsive>();
+    h.percepts = light_ahead(deg_to_rad(10.0f));
+    follower_at(h.percepts, pi / 2);                    // axis across the direction of travel
+    on_hill(h.percepts, deg_to_rad(5.0f));
+    h.step();
+    CHECK(h.in<LeadAntiPhototaxis<C>>());
+    CHECK(h.memory.hill_remembered);
+    CHECK(h.memory.hill_relative_to_light == Approx(deg_to_rad(-5.0f)).margin(1e-5));
+    CHECK(h.memory.retreat_cycles == 1);
+}
+
+TEST_CASE("Lead Responsive Phototaxis: green perceived (a follower met the hill) -> Anti Phototaxis, hill towards that follower") {
+    StateHarness<C> h;
+    h.start_in<LeadResponsive>();
+    h.percepts = light_ahead(0.2f);
+    h.percepts.neighbours_seen = true;
+    h.percepts.neighbour_bearing = deg_to_rad(100.0f);
+    see(h.percepts.green, deg_to_rad(100.0f), 0.07f);
+    h.step();
+    CHECK(h.in<LeadAntiPhototaxis<C>>());
+    CHECK(h.memory.hill_relative_to_light == Approx(deg_to_rad(100.0f) - 0.2f).margin(1e-5));
+}
+
+TEST_CASE("Lead Responsive Phototaxis: a neighbour still rotating (red and green) is not a retreat signal") {
+    StateHarness<C> h;
+    h.start_in<LeadResponsive>();
+    h.percepts = light_ahead();
+    follower_at(h.percepts, pi);
+    see(h.percepts.green, pi - 0.3f, 0.07f);
+    h.step(5);
+    CHECK(h.in<LeadResponsive>());
+}
+
+TEST_CASE("Lead Anti Phototaxis: green, retreats from the light, -> Rotate after the timeout") {
+    StateHarness<C> h;
+    h.start_in<LeadAntiPhototaxis<C>>();
+    h.percepts = light_ahead(0.0f);
+    h.percepts.turret_angle = pi;  // tracks already pointing away from the light
+    const int ticks = static_cast<int>(std::lround(h.params.lead_retreat_duration / h.params.control_period));
+    h.step();
+    CHECK(h.all_leds(Colour::green));
+    CHECK(h.command.left_track_speed > 0.0f);  // driving along the tracks, i.e. away from the light
+    h.step(ticks - 1);
+    CHECK(h.in<LeadAntiPhototaxis<C>>());
+    h.step();
+    CHECK(h.in<LeadRotate<C>>());
+}
+
+TEST_CASE("Lead Rotate: turns anti-clockwise or clockwise as needed, green towards the motion, then Responsive Phototaxis") {
+    for (int sign : {+1, -1}) {
+        StateHarness<C> h;
+        h.start_in<LeadRotate<C>>();
+        h.memory.hill_remembered = true;
+        h.memory.hill_relative_to_light = 0.0f;  // hill lies towards the light
+        h.percepts = light_ahead(0.0f);
+        // Followers should end up behind (bearing pi); they are 60 deg off that.
+        h.percepts.neighbours_seen = true;
+        h.percepts.neighbour_bearing = wrap_angle(pi - sign * deg_to_rad(60.0f));
+        h.step();
+        REQUIRE(h.in<LeadRotate<C>>());
+        const float error = h.machine.state<LeadRotate<C>>().last_error;
+        CHECK(error * static_cast<float>(sign) > 0.0f);
+        // The lead moves perpendicular to the axis: towards axis - 90 deg for anti-clockwise.
+        const float move = h.percepts.neighbour_bearing + (sign > 0 ? -pi / 2 : pi / 2);
+        const std::size_t towards = static_cast<std::size_t>(std::lround(wrap_angle(move) / led_spacing_rad + 8)) % 8;
+        CHECK(h.command.leds[towards] == Colour::green);
+        CHECK(h.command.leds[(towards + 4) % 8] == Colour::red);
+        CHECK(h.command.turret_rotation_speed != 0.0f);
+        // Once the axis is appropriate (followers behind, away from the hill) -> Responsive Phototaxis.
+        h.percepts.neighbour_bearing = pi - 0.1f;
+        h.step();
+        CHECK(h.in<LeadResponsive>());
+    }
+}
+
+TEST_CASE("Follower Responsive Phototaxis: hill detected or green -> Anti Phototaxis, blue -> Connected Phototaxis") {
+    {
+        StateHarness<C> h;
+        h.start_in<FollowerResponsive>();
+        h.percepts = light_ahead();
+        gripped_shows(h.percepts, Colour::red, Colour::red);
+        h.step();
+        CHECK(h.all_leds(Colour::red));
+        CHECK(h.in<FollowerResponsive>());
+        on_hill(h.percepts, 0.0f);
+        h.step();
+        CHECK(h.in<FollowerAntiPhototaxis<C>>());  // a follower met the hill first: it starts the retreat
+        h.step();
+        CHECK(h.all_leds(Colour::green));           // ...which travels up the chain
+    }
+    {
+        StateHarness<C> h;
+        h.start_in<FollowerResponsive>();
+        h.percepts = light_ahead();
+        gripped_shows(h.percepts, Colour::green, Colour::green);
+        h.step();
+        CHECK(h.in<FollowerAntiPhototaxis<C>>());
+    }
+    {
+        StateHarness<C> h;
+        h.start_in<FollowerResponsive>();
+        h.percepts = light_ahead();
+        gripped_shows(h.percepts, Colour::blue, Colour::blue);
+        h.step();
+        REQUIRE(h.in<ConnectedPhototaxis<C, FollowerRole>>());
+        h.step();
+        CHECK(h.all_leds(Colour::blue));
+    }
+}
+
+TEST_CASE("Follower Anti Phototaxis: retreats until it sees red and green in front -> Rotate") {
+    StateHarness<C> h;
+    h.start_in<FollowerAntiPhototaxis<C>>();
+    h.percepts = light_ahead();
+    gripped_shows(h.percepts, Colour::green, Colour::green);
+    h.step(30);
+    CHECK(h.in<FollowerAntiPhototaxis<C>>());
+    CHECK(h.all_leds(Colour::green));
+    h.percepts = light_ahead();
+    gripped_shows(h.percepts, Colour::red, Colour::green);
+    h.step();
+    CHECK(h.in<FollowerRotate<C>>());
+}
+
+TEST_CASE("Follower Rotate: red left + green right -> clockwise (move left); red right + green left -> anti-clockwise (move right)") {
+    StateHarness<C> h;
+    h.start_in<FollowerRotate<C>>();
+    h.percepts = light_ahead();
+    h.percepts.turret_angle = pi / 2;  // tracks already pointing left
+    gripped_shows(h.percepts, Colour::red, Colour::green);
+    h.step();
+    CHECK(h.machine.state<FollowerRotate<C>>().last == coordination::RotateInstruction::clockwise);
+    CHECK(h.command.left_track_speed > 0.0f);  // drives along tracks pointing left
+    // It repeats what it sees: red on its left, green on its right.
+    CHECK(h.command.leds[2] == Colour::red);    // 90 deg, left
+    CHECK(h.command.leds[6] == Colour::green);  // 270 deg, right
+    h.percepts = light_ahead();
+    h.percepts.turret_angle = -pi / 2;
+    gripped_shows(h.percepts, Colour::green, Colour::red);
+    h.step();
+    CHECK(h.machine.state<FollowerRotate<C>>().last == coordination::RotateInstruction::anticlockwise);
+    CHECK(h.command.left_track_speed > 0.0f);
+    CHECK(h.command.leds[2] == Colour::green);
+    CHECK(h.command.leds[6] == Colour::red);
+    h.percepts = light_ahead();
+    gripped_shows(h.percepts, Colour::red, Colour::red);  // only red in front
+    h.step();
+    CHECK(h.in<FollowerResponsive>());
+}
+
+TEST_CASE("Lead and follower Connected Phototaxis are blue, basic's is red") {
+    STATIC_REQUIRE(ConnectedPhototaxis<C, LeadRole>::colour == Colour::blue);
+    STATIC_REQUIRE(ConnectedPhototaxis<C, FollowerRole>::colour == Colour::blue);
+    STATIC_REQUIRE(ConnectedPhototaxis<strategies::Basic, BaseRole>::colour == Colour::red);
+}
