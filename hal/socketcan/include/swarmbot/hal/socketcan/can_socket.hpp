@@ -153,6 +153,20 @@ public:
         raw.len = f.len > max_frame_len ? max_frame_len : f.len;
         std::memcpy(raw.data, f.data.data(), max_frame_len);
         const int fd = fd_;
+        CanError e = send_raw(fd, raw);
+        // A socket keeps an ENETDOWN from an earlier down event pending and reports it on
+        // its next send even when the interface is up again: then the send is repeated once.
+        if (e.kind == CanErrorKind::interface_down && e.sys_errno == ENETDOWN && interface_up()) e = send_raw(fd, raw);
+        return e;
+    }
+
+    // Waits up to `timeout_ms` (0: do not wait) for one frame.
+    RxResult receive(Frame& out, int timeout_ms) {
+        return receive_impl(out, timeout_ms);
+    }
+
+private:
+    static CanError send_raw(int fd, const can_frame& raw) {
         return send_with_retry(
             [fd, &raw]() -> int {
                 const ssize_t n = ::send(fd, &raw, sizeof raw, MSG_DONTWAIT);
@@ -166,8 +180,7 @@ public:
             enobufs_retries, enobufs_wait_ms);
     }
 
-    // Waits up to `timeout_ms` (0: do not wait) for one frame.
-    RxResult receive(Frame& out, int timeout_ms) {
+    RxResult receive_impl(Frame& out, int timeout_ms) {
         if (fd_ < 0) return {RxKind::failure, CanError::of(CanErrorKind::interface_down, EBADF)};
         pollfd p{fd_, POLLIN, 0};
         int r;
@@ -195,7 +208,8 @@ public:
         return {RxKind::frame, {}};
     }
 
-    // Whether the interface is administratively up and running (false when it is gone).
+public:
+    // Whether the interface is administratively up (false when it is gone).
     bool interface_up() const {
         if (fd_ < 0) return false;
         ifreq ifr{};

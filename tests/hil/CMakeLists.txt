@@ -1,0 +1,17 @@
+# Hardware-in-the-loop tests on a real kernel CAN stack (label hil). Each CTest test is one
+# boot of user-mode Linux (tools/uml/run-in-uml.sh) running a host-built binary, or a native
+# run where the host kernel has vcan; skipped (exit 77) when neither is available.
+if(NOT TARGET swarmbot::hal_socketcan)
+  return()
+endif()
+set(SWARMBOT_UML_RUN "${PROJECT_SOURCE_DIR}/tools/uml/run-in-uml.sh")
+
+add_executable(hil_can hil_can.cpp)
+target_link_libraries(hil_can PRIVATE swarmbot_catch_main swarmbot::hal_socketcan)
+target_include_directories(hil_can PRIVATE ${PROJECT_SOURCE_DIR}/tests/socketcan)
+swarmbot_warnings(hil_can)
+set_target_properties(hil_can PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
+
+add_test(NAME hil_socketcan COMMAND ${SWARMBOT_UML_RUN} --vcan 2 --timeout 200 -- $<TARGET_FILE:hil_can>)
+# Natively the tests share the host's vcan0/vcan1: never run two at once.
+set_tests_properties(hil_socketcan PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK swarmbot_vcan)
