@@ -1,0 +1,126 @@
+// bench_controller: cost of one control tick of Controller<Strategy, HAL> over a synthesized
+// sensor sequence that walks the strategy through its states, and heap allocations per tick
+// (global operator new is replaced in this binary to count them).
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <string>
+
+#include "swarmbot/controller.hpp"
+
+namespace {
+std::atomic<unsigned long long> allocations{0};
+}
+
+void* operator new(std::size_t n) {
+    ++allocations;
+    if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+    throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+using namespace swarmbot;
+
+// Plays a 60 s cycle of situations that visits every state of every strategy: open ground
+// with the light ahead, an obstacle, a steep slope, green s-bots close by (aggregation and
+// seeding), red ones close (self-assembly and a grip), quiet (Wait ends), a hill met at an
+// angle (connected coordination's retreat and rotation), and the rotation signals.
+class SyntheticHal {
+public:
+    HalStatus configure() { return {}; }
+    HalStatus activate() { return {}; }
+    HalStatus deactivate() { return {}; }
+    HalStatus status() const { return {}; }
+    HalStatus write(const ActuatorCommands& c) {
+        sink_ += c.left_track_speed + c.right_track_speed + static_cast<float>(c.leds[1]);
+        return {};
+    }
+    HalStatus read(SensorSnapshot& s) {
+        s = SensorSnapshot{};
+        const unsigned phase = static_cast<unsigned>((tick_ / 10) % 60);  // one phase per second
+        const float wobble = 0.3f * std::sin(static_cast<float>(tick_) * 0.05f);
+        s.camera.light_bearing = wobble;
+        s.turret_angle = 0.1f * wobble;
+        if (phase >= 4 && phase < 6) s.proximity[0] = 900;                       // obstacle ahead
+        if (phase >= 8 && phase < 10) s.accelerometer = {3.0f, 0.5f, 9.3f};       // steep slope
+        if (phase >= 10 && phase < 30) add_blob(s, Colour::green, 0.4f + wobble, 0.07f);  // aggregate, seed
+        if (phase >= 22 && phase < 24) add_blob(s, Colour::red, 0.1f, 0.07f);     // self-assemble
+        if (phase >= 23 && phase < 24) {
+            s.gripper.object_between_jaws = true;
+            s.gripper.connected = true;
+        }
+        if (phase >= 30) add_blob(s, Colour::red, pi - 0.2f, 0.07f);              // a follower behind
+        if (phase >= 36 && phase < 40) s.accelerometer = {2.5f, 2.5f, 8.9f};      // a hill met obliquely
+        if (phase >= 44 && phase < 48) add_blob(s, Colour::green, 0.3f, 0.07f);   // rotation signal
+        if (phase >= 50 && phase < 52) add_blob(s, Colour::blue, 0.1f, 0.07f);    // go
+        ++tick_;
+        return {};
+    }
+    float sink() const { return sink_; }
+
+private:
+    static void add_blob(SensorSnapshot& s, Colour c, float bearing, float distance) {
+        if (s.camera.count < max_blobs) s.camera.blobs[s.camera.count++] = Blob{c, bearing, distance};
+    }
+    unsigned long long tick_ = 0;
+    float sink_ = 0.0f;
+};
+
+template <class S>
+int run(unsigned long long ticks, bool require_zero) {
+    SyntheticHal hal;
+    Controller<S, SyntheticHal> controller(hal, 42);
+    controller.start();
+    unsigned visited_mask = 0;
+    const unsigned long long before = allocations.load();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (unsigned long long i = 0; i < ticks; ++i) {
+        controller.tick();
+        visited_mask |= 1u << controller.machine().active();
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const unsigned long long allocs = allocations.load() - before;
+    const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(ticks);
+    unsigned visited = 0;
+    for (unsigned m = visited_mask; m != 0; m &= m - 1) ++visited;
+    std::printf("strategy=%s ticks=%llu ns_per_tick=%.1f allocations_per_tick=%.6f states_visited=%u sink=%g\n", S::name, ticks,
+                ns, static_cast<double>(allocs) / static_cast<double>(ticks), visited, static_cast<double>(hal.sink()));
+    if (require_zero && allocs != 0) {
+        std::fprintf(stderr, "bench_controller: %llu heap allocations in the control loop\n", allocs);
+        return 1;
+    }
+    return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"bench_controller: cost and heap allocations of one control tick"};
+    std::string strategy = "basic";
+    unsigned long long ticks = 1000000;
+    bool require_zero = false;
+    app.add_option("--strategy", strategy, "independent|basic|preemptive|coordination")
+        ->check(CLI::IsMember({"independent", "basic", "preemptive", "coordination"}));
+    app.add_option("--ticks", ticks, "control ticks to run (1..10^10)")->check(CLI::Range(1ull, 10000000000ull));
+    app.add_flag("--require-zero-allocations", require_zero, "exit 1 if the control loop allocates");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "bench_controller: %s\n", e.what());
+        return 2;
+    }
+    int rc = 2;
+    with_strategy(strategy.c_str(), [&]<class S>() { rc = run<S>(ticks, require_zero); });
+    return rc;
+}
