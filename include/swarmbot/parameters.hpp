@@ -54,8 +54,10 @@ struct Parameters {
     // ---- Assembly Seed ----
     float seed_timeout = 3.0f;  // s; seed: red seen within 3 s of entry -> back to Aggregate
     // Red seen this soon after entry is a competing seed (see AssemblySeed); later red is an
-    // s-bot that assembled to this seed. Our choice: two seeds see each other within 1-2 ticks.
-    float competing_seed_window = 1.0f;  // s
+    // s-bot that assembled to this seed. Two seeds that start together see each other's red on
+    // the next tick (0.1 s); the fastest assembly to a seed (see red, enter Self Assemble, close,
+    // report connected, light red in Wait) shows red 4 ticks (0.4 s) after the seed lit up.
+    float competing_seed_window = 0.3f;  // s
 
     // ---- Self Assemble ----
     float grasp_max_distance = 0.09f;           // m; red LED this near in front...

@@ -53,6 +53,11 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
             if (bearing > 0.0f) cp.gripped_left = true;
             if (bearing < 0.0f) cp.gripped_right = true;
         }
+        if (std::fabs(bearing) < params.grasp_max_bearing &&
+            (p.front_colour == Colour::off || b.distance < p.front_distance)) {
+            p.front_colour = b.colour;
+            p.front_distance = b.distance;
+        }
         if (b.distance < params.neighbour_range) {
             sum_x += b.distance * std::cos(bearing);
             sum_y += b.distance * std::sin(bearing);

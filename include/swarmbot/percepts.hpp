@@ -51,6 +51,11 @@ struct Percepts {
     bool neighbours_seen = false;
     float neighbour_bearing = 0.0f;
 
+    // The nearest LED of any colour within Parameters::grasp_max_bearing of the gripper axis:
+    // what the gripper would close on.
+    Colour front_colour = Colour::off;  // off when none
+    float front_distance = 0.0f;
+
     GripperReading gripper{};
     float turret_angle = 0.0f;  // rad, tracks relative to turret
 

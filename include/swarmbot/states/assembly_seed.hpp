@@ -16,7 +16,7 @@ namespace swarmbot {
 // other's red at once. An s-bot that grips this seed also turns red (Wait), but only after it
 // has seen the red, turned, approached and gripped; in the mock that can still happen inside
 // 3 s, and counting it would make the seed abandon the assembly it started and leave the
-// swarm-bot without a lead. So red counts during Parameters::competing_seed_window (1 s) after
+// swarm-bot without a lead. So red counts during Parameters::competing_seed_window (0.3 s) after
 // entry; the seed stays stationary and red, and goes to Wait, after the 3 s timeout either way.
 template <class X>
 struct AssemblySeed {

@@ -10,11 +10,12 @@
 
 namespace swarmbot {
 
-// Grasping requirements: something is between the jaws (optical barrier) and a red LED is
-// close in front, within reach of the gripper.
+// Grasping requirements: something is between the jaws (optical barrier), and the nearest
+// LED in front of the gripper is red and within reach: the gripper would close on an assembled
+// s-bot, not on a green one that happens to be in the way (gripping an s-bot that is itself
+// still assembling would pin it and stall the assembly).
 inline bool grasping_requirements_met(const Percepts& p, const Parameters& prm) {
-    return p.gripper.object_between_jaws && p.red.seen && p.red.distance < prm.grasp_max_distance &&
-           std::fabs(p.red.bearing) < prm.grasp_max_bearing;
+    return p.gripper.object_between_jaws && p.front_colour == Colour::red && p.front_distance < prm.grasp_max_distance;
 }
 
 // State Self Assemble (green LEDs), Figure 3 (right): the evolved perceptron drives the tracks
