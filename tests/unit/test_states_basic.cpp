@@ -288,6 +288,8 @@ TEST_CASE("Self Assemble: o3 > 0.5 and grasping requirements met -> close, conne
     h.machine.state<SelfAssemble<B>>().weights = &forward_and_grip;
     h.percepts = light_ahead();
     see(h.percepts.red, 0.0f, 0.06f);
+    h.percepts.front_colour = Colour::red;
+    h.percepts.front_distance = 0.06f;
     h.percepts.gripper.object_between_jaws = true;
     h.step();
     CHECK(h.command.gripper == GripperCommand::close);
@@ -304,6 +306,8 @@ TEST_CASE("Self Assemble: a failed grip opens the gripper and keeps trying") {
     sa.weights = &forward_and_grip;
     h.percepts = light_ahead();
     see(h.percepts.red, 0.0f, 0.06f);
+    h.percepts.front_colour = Colour::red;
+    h.percepts.front_distance = 0.06f;
     h.percepts.gripper.object_between_jaws = true;
     h.step();
     REQUIRE(h.command.gripper == GripperCommand::close);
@@ -319,6 +323,21 @@ TEST_CASE("Self Assemble: a failed grip opens the gripper and keeps trying") {
     CHECK(h.command.gripper == GripperCommand::close);  // tries again
 }
 
+TEST_CASE("Self Assemble: a green s-bot between the jaws (nearer than the red one) is not gripped") {
+    StateHarness<B> h;
+    h.start_in<SelfAssemble<B>>();
+    h.machine.state<SelfAssemble<B>>().weights = &forward_and_grip;
+    h.percepts = light_ahead();
+    see(h.percepts.red, 0.0f, 0.085f);
+    see(h.percepts.green, 0.05f, 0.06f);
+    h.percepts.front_colour = Colour::green;
+    h.percepts.front_distance = 0.06f;
+    h.percepts.gripper.object_between_jaws = true;
+    h.step(5);
+    CHECK(h.command.gripper != GripperCommand::close);
+    CHECK(h.in<SelfAssemble<B>>());
+}
+
 TEST_CASE("Self Assemble: a zero network with o3 = 0.5 never closes the gripper") {
     constexpr PerceptronWeights zero{};
     StateHarness<B> h;
@@ -326,6 +345,8 @@ TEST_CASE("Self Assemble: a zero network with o3 = 0.5 never closes the gripper"
     h.machine.state<SelfAssemble<B>>().weights = &zero;
     h.percepts = light_ahead();
     see(h.percepts.red, 0.0f, 0.06f);
+    h.percepts.front_colour = Colour::red;
+    h.percepts.front_distance = 0.06f;
     h.percepts.gripper.object_between_jaws = true;
     h.step(10);
     CHECK(h.command.gripper != GripperCommand::close);

@@ -1,0 +1,101 @@
+// perceive(): SensorSnapshot -> Percepts.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "swarmbot/perception.hpp"
+
+using namespace swarmbot;
+
+namespace {
+void blob(SensorSnapshot& s, Colour c, float bearing_deg, float distance) {
+    s.camera.blobs[s.camera.count++] = Blob{c, deg_to_rad(bearing_deg), distance};
+}
+}  // namespace
+
+TEST_CASE("perception: closest object per colour, close within 8 cm, front-left and front-right sectors") {
+    SensorSnapshot s;
+    blob(s, Colour::red, 30, 0.30f);
+    blob(s, Colour::red, -40, 0.075f);
+    blob(s, Colour::green, 120, 0.2f);
+    blob(s, Colour::green, 170, 0.09f);
+    const Parameters prm;
+    const Percepts p = perceive(s, prm);
+    CHECK(p.red.seen);
+    CHECK(p.red.distance == Approx(0.075f));
+    CHECK(p.red.bearing == Approx(deg_to_rad(-40)));
+    CHECK(p.red.close);
+    CHECK(p.red.front_left);
+    CHECK(p.red.front_right);
+    CHECK(p.red.front_left_closeness == Approx(1.0f - 0.30f / 0.5f));
+    CHECK(p.green.seen);
+    CHECK_FALSE(p.green.close);  // 9 cm
+    CHECK(p.green.far());
+    CHECK_FALSE(p.green.front_left);  // 120 deg is beyond the front sector
+    CHECK_FALSE(p.blue.seen);
+    CHECK(p.front_colour == Colour::red);  // the 30 deg one: -40 deg is beyond the 35 deg grasp sector
+    CHECK(p.front_distance == Approx(0.30f));
+}
+
+TEST_CASE("perception: the gripped neighbour's LEDs, the nearest LED in front, neighbour bearing") {
+    SensorSnapshot s;
+    blob(s, Colour::green, 20, 0.07f);
+    blob(s, Colour::red, -20, 0.07f);
+    blob(s, Colour::blue, 10, 0.4f);  // far: not the gripped one's
+    const Percepts p = perceive(s, Parameters{});
+    CHECK(p.green.gripped_left);
+    CHECK_FALSE(p.green.gripped_right);
+    CHECK(p.red.gripped_right);
+    CHECK_FALSE(p.blue.gripped_seen);
+    CHECK(p.front_colour != Colour::blue);
+    CHECK(p.front_distance == Approx(0.07f));
+    CHECK(p.neighbours_seen);
+    CHECK(p.neighbour_bearing == Approx(0.0f).margin(1e-5));  // centroid of the two near LEDs
+}
+
+TEST_CASE("perception: inclination and uphill bearing from the accelerometer; danger of toppling") {
+    const Parameters prm;
+    SensorSnapshot s;
+    const float g = 9.81f;
+    for (float deg : {0.0f, 5.0f, 10.0f, 20.0f}) {
+        for (float bearing_deg : {0.0f, 90.0f, -135.0f}) {
+            const float inc = deg_to_rad(deg), b = deg_to_rad(bearing_deg);
+            s.accelerometer = {g * std::sin(inc) * std::cos(b), g * std::sin(inc) * std::sin(b), g * std::cos(inc)};
+            const Percepts p = perceive(s, prm);
+            CHECK(p.inclination == Approx(inc).margin(1e-4));
+            if (deg > 0) CHECK(wrap_angle(p.uphill_bearing - b) == Approx(0.0f).margin(1e-4));
+            CHECK(p.topple_danger == (inc > prm.topple_danger_inclination));
+            CHECK(p.hill_detected == (inc > prm.hill_detection_inclination));
+        }
+    }
+    s.accelerometer = {std::nanf(""), 0.0f, 9.81f};
+    CHECK(perceive(s, prm).inclination == 0.0f);  // a broken reading is not a hill
+}
+
+TEST_CASE("perception: obstacles from the proximity sensors, their direction and the path ahead") {
+    const Parameters prm;
+    SensorSnapshot s;
+    CHECK_FALSE(perceive(s, prm).obstacle);
+    s.proximity[4] = 900;  // 96 deg, left
+    s.proximity[5] = 300;  // 120 deg
+    const Percepts p = perceive(s, prm);
+    CHECK(p.obstacle);
+    CHECK(p.obstacle_bearing > deg_to_rad(96.0f));
+    CHECK(p.obstacle_bearing < deg_to_rad(120.0f));
+    CHECK(p.obstacle_towards(deg_to_rad(100.0f), prm.path_half_width));
+    CHECK_FALSE(p.obstacle_towards(0.0f, prm.path_half_width));
+    CHECK(p.proximity[4] == Approx(900.0f / 8191.0f));
+    s = SensorSnapshot{};
+    s.proximity[0] = static_cast<std::uint16_t>(prm.obstacle_threshold_raw);  // at the threshold: not over it
+    CHECK_FALSE(perceive(s, prm).obstacle);
+}
+
+TEST_CASE("perception: malformed blobs are ignored, counts are capped") {
+    SensorSnapshot s;
+    blob(s, Colour::red, 0, std::nanf(""));
+    blob(s, Colour::green, 0, -1.0f);
+    s.camera.count = 200;  // corrupt count
+    const Percepts p = perceive(s, Parameters{});
+    CHECK_FALSE(p.red.seen);
+    CHECK_FALSE(p.green.seen);
+}
