@@ -1,0 +1,78 @@
+// Closed loop on the kinematic mock: 3 s-bots, each strategy, flat ground and the 30 deg hill.
+// Every figure below is printed so the test log shows what the model gives.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+
+#include "swarmbot/experiment/experiment.hpp"
+
+using namespace swarmbot::experiment;
+
+namespace {
+std::vector<TrialRecord> run_cell(StrategyId s, double slope, double angle, std::size_t trials, std::uint64_t seed = 1) {
+    const Scenario sc{slope, angle, 3, default_time_limit_s, 0.0};
+    auto records = run_trials(build_trials({s}, {sc}, trials, seed), 2);
+    const CellSummary c = summarise_cell(s, sc, records);
+    std::printf("closed loop: %-12s slope=%2.0f angle=%2.0f trials=%zu success=%.2f toppled=%.2f assembled=%.2f median_s=%.1f cycles=%.2f\n",
+                strategy_name(s), slope, angle, c.trials, c.success_rate, c.toppled_rate, c.assembly_rate,
+                c.median_time_s.value_or(-1.0), c.mean_retreat_cycles);
+    return records;
+}
+}  // namespace
+
+TEST_CASE("basic on flat ground: nobody assembles and every s-bot reaches the target zone") {
+    for (const TrialRecord& r : run_cell(StrategyId::basic, 0, 0, 10)) {
+        CHECK(r.success);
+        CHECK_FALSE(r.assembled);
+        CHECK(r.toppled == 0);
+    }
+}
+
+TEST_CASE("basic on a 30 deg hill met straight on: the s-bots aggregate, assemble, and swarm-bots cross") {
+    const auto records = run_cell(StrategyId::basic, 30, 0, 10);
+    int crossed_as_three = 0;
+    for (const TrialRecord& r : records) {
+        CHECK(r.assembled);  // nobody crosses alone: they retreat and assemble
+        if (r.success && r.swarmbot_size == 3) ++crossed_as_three;
+    }
+    // Swarm-bots that meet the hill with their axis across the slope topple (the mock's rule);
+    // the others cross. Broken assembly or Connected Phototaxis would make this zero.
+    CHECK(crossed_as_three >= 2);
+}
+
+TEST_CASE("independent execution only on a 30 deg hill: the s-bots topple") {
+    for (const TrialRecord& r : run_cell(StrategyId::independent, 30, 0, 10)) {
+        CHECK(r.failure == Failure::toppled);
+        CHECK_FALSE(r.assembled);
+    }
+}
+
+TEST_CASE("preemptive self-assembly assembles on flat ground too") {
+    for (const TrialRecord& r : run_cell(StrategyId::preemptive, 0, 0, 10)) CHECK(r.assembled);
+}
+
+// (At hill_angle 80 the mock's ridge, which spans the whole arena, runs through the start zone:
+// s-bots start on the slope and topple at once, so that case says nothing about the controller.)
+TEST_CASE("connected coordination on 30 deg hills at 0 and 45 deg: retreat, rotate and cross") {
+    for (double angle : {0.0, 45.0}) {
+        int crossed_after_retreat = 0;
+        for (const TrialRecord& r : run_cell(StrategyId::coordination, 30, angle, 10)) {
+            CHECK(r.assembled);
+            if (r.success && r.retreat_cycles >= 1) ++crossed_after_retreat;
+        }
+        CHECK(crossed_after_retreat >= 1);
+    }
+}
+
+TEST_CASE("a trial is a pure function of its spec, whatever the number of jobs") {
+    const auto specs = build_trials({StrategyId::basic, StrategyId::coordination}, {{30, 60, 3, 120, 0}}, 3, 7);
+    const auto one = run_trials(specs, 1);
+    const auto two = run_trials(specs, 2);
+    REQUIRE(one.size() == two.size());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        CHECK(one[i].trajectory_hash == two[i].trajectory_hash);
+        CHECK(one[i].ticks == two[i].ticks);
+        CHECK(one[i].success == two[i].success);
+    }
+    CHECK(one[0].trajectory_hash != one[1].trajectory_hash);  // different seeds, different runs
+}
