@@ -11,8 +11,10 @@ set(CMAKE_SYSTEM_PROCESSOR arm)
 set(SWARMBOT_CROSS_TRIPLE arm-linux-gnueabi)
 set(CMAKE_C_COMPILER ${SWARMBOT_CROSS_TRIPLE}-gcc)
 set(CMAKE_CXX_COMPILER ${SWARMBOT_CROSS_TRIPLE}-g++)
-set(CMAKE_C_FLAGS_INIT "-march=armv5te")
-set(CMAKE_CXX_FLAGS_INIT "-march=armv5te")
+# -Wno-psabi: silences GCC's notes that the ARM argument-passing ABI changed in GCC 7.1 (all
+# of a program is built by one compiler here).
+set(CMAKE_C_FLAGS_INIT "-march=armv5te -Wno-psabi")
+set(CMAKE_CXX_FLAGS_INIT "-march=armv5te -Wno-psabi")
 
 set(SWARMBOT_CROSS_SYSROOT /usr/${SWARMBOT_CROSS_TRIPLE})
 set(CMAKE_CROSSCOMPILING_EMULATOR qemu-arm-static -L ${SWARMBOT_CROSS_SYSROOT})

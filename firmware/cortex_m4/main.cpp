@@ -1,19 +1,23 @@
-// swarmbot on a Cortex-M4F: a hierarchical state machine driven by a stub HAL, one control
-// tick per loop iteration. It proves that the framework builds and links for a bare-metal
-// target without exceptions, RTTI, heap or an OS; the build reports its size.
+// swarmbot on a Cortex-M4F: the real Controller (connected-coordination strategy by default,
+// the largest machine) against a stub HAL, one control tick per loop iteration. It proves
+// that the framework builds and links for a bare-metal target without exceptions, RTTI,
+// heap or an OS; the build reports its size.
 //
-// The stub HAL stands in for the board: it synthesises sensor readings from a seeded RNG and
-// writes the commands to volatile "actuator registers", so nothing can be optimised away.
+// The stub HAL stands in for the board: its readings come from a deterministic synthetic feed
+// and it writes the commands to volatile "actuator registers", so nothing is optimised away.
 #include <cstdint>
 
+#include "swarmbot/controller.hpp"
 #include "swarmbot/hal.hpp"
-#include "swarmbot/hsm/machine.hpp"
-#include "swarmbot/proximity.hpp"
-#include "swarmbot/random.hpp"
+#include "swarmbot/strategies.hpp"
+#include "synthetic_feed.hpp"
+
+#ifndef SBOT_STRATEGY
+#define SBOT_STRATEGY Coordination
+#endif
 
 namespace {
 
-namespace hsm = swarmbot::hsm;
 using swarmbot::ActuatorCommands;
 using swarmbot::HalStatus;
 using swarmbot::SensorSnapshot;
@@ -21,7 +25,9 @@ using swarmbot::SensorSnapshot;
 // What a debugger (or a DMA channel, on a real board) would look at.
 volatile float actuator_registers[3];
 volatile std::uint8_t gripper_register;
+volatile std::uint8_t led_registers[swarmbot::led_count];
 volatile std::uint32_t tick_counter;
+volatile std::uint32_t safe_stop_ticks;
 
 class StubHal {
 public:
@@ -38,12 +44,7 @@ public:
     }
     HalStatus read(SensorSnapshot& s) {
         if (!active_) return HalStatus::failed(swarmbot::HalError::not_active);
-        for (auto& p : s.proximity) p = static_cast<std::uint16_t>(random_.below(swarmbot::proximity_raw_max + 1) >> 3);
-        s.camera.light_visible = random_.chance(0.9f);
-        s.camera.light_bearing = random_.uniform(-swarmbot::pi, swarmbot::pi);
-        s.gripper.object_between_jaws = random_.chance(0.02f);
-        // Now and then the camera falls silent: a stale device, which the machine treats as a fault.
-        s.age[static_cast<std::size_t>(swarmbot::Device::camera)] = random_.chance(0.01f) ? 1.0f : 0.0f;
+        feed_.fill(s);
         return HalStatus::good();
     }
     HalStatus write(const ActuatorCommands& c) {
@@ -51,121 +52,34 @@ public:
         actuator_registers[1] = c.right_track_speed;
         actuator_registers[2] = c.turret_rotation_speed;
         gripper_register = static_cast<std::uint8_t>(c.gripper);
+        for (std::size_t i = 0; i < swarmbot::led_count; ++i) led_registers[i] = static_cast<std::uint8_t>(c.leds[i]);
         return HalStatus::good();
     }
     HalStatus status() const { return HalStatus::good(); }
 
 private:
-    swarmbot::Random random_{2026};
+    sbot_firmware::SyntheticFeed feed_{2026};
     bool configured_ = false;
     bool active_ = false;
 };
 static_assert(swarmbot::SBotHAL<StubHal>);
 
-// ---- a small phototaxis machine: search (phototaxis / avoid obstacle), grip, safe stop ----
-struct Context {
-    SensorSnapshot snapshot{};
-    ActuatorCommands commands{};
-};
+using Controller = swarmbot::Controller<swarmbot::strategies::SBOT_STRATEGY, StubHal>;
 
-constexpr float cruise_speed = 0.1f;  // m/s
-constexpr float obstacle_distance = 0.03f;  // m
-
-float nearest_obstacle(const SensorSnapshot& s) {
-    std::uint16_t raw = 0;
-    for (auto p : s.proximity) raw = p > raw ? p : raw;
-    return swarmbot::proximity_distance_from_raw(raw);
-}
-
-struct Phototaxis;
-struct AvoidObstacle;
-struct Gripping;
-struct SafeStop;
-
-struct Searching {
-    static constexpr const char* name = "Searching";
-    using transitions = hsm::transitions<Gripping>;
-    template <class C>
-    void update(Context& ctx, C& ctl) {
-        if (ctx.snapshot.gripper.object_between_jaws) ctl.template transit<Gripping>();
-    }
-};
-struct Phototaxis {
-    static constexpr const char* name = "Phototaxis";
-    using transitions = hsm::transitions<AvoidObstacle>;
-    template <class C>
-    void update(Context& ctx, C& ctl) {
-        if (nearest_obstacle(ctx.snapshot) < obstacle_distance) {
-            ctl.template transit<AvoidObstacle>();
-            return;
-        }
-        const float turn = ctx.snapshot.camera.light_visible ? 0.5f * ctx.snapshot.camera.light_bearing : 0.0f;
-        ctx.commands.left_track_speed = cruise_speed * (1.0f - turn);
-        ctx.commands.right_track_speed = cruise_speed * (1.0f + turn);
-    }
-};
-struct AvoidObstacle {
-    static constexpr const char* name = "Avoid Obstacle";
-    using transitions = hsm::transitions<Phototaxis>;
-    template <class C>
-    void update(Context& ctx, C& ctl) {
-        if (nearest_obstacle(ctx.snapshot) >= obstacle_distance) {
-            ctl.template transit<Phototaxis>();
-            return;
-        }
-        ctx.commands.left_track_speed = -cruise_speed;
-        ctx.commands.right_track_speed = cruise_speed;
-    }
-};
-struct Gripping {
-    static constexpr const char* name = "Gripping";
-    using transitions = hsm::transitions<Searching>;
-    int ticks = 0;
-    template <class C>
-    void enter(Context& ctx, C&) {
-        ticks = 0;
-        ctx.commands = ActuatorCommands::safe();
-        ctx.commands.gripper = swarmbot::GripperCommand::close;
-    }
-    template <class C>
-    void update(Context&, C& ctl) {
-        if (++ticks == 10) ctl.template transit<Searching>();
-    }
-    void exit(Context& ctx) { ctx.commands.gripper = swarmbot::GripperCommand::open; }
-};
-struct SafeStop {
-    static constexpr const char* name = "Safe Stop";
-    template <class C>
-    void enter(Context& ctx, C&) { ctx.commands = ActuatorCommands::safe(); }
-};
-
-using Tree = hsm::tree<hsm::composite<Searching, hsm::leaf<Phototaxis>, hsm::leaf<AvoidObstacle>>,
-                       hsm::leaf<Gripping>, hsm::leaf<SafeStop>>;
-using FirmwareMachine = hsm::Machine<Context, Tree, Searching, SafeStop, hsm::history>;
-
-// Static storage: no heap, and the size shows up in .bss.
+// Static storage: no heap, and the controller's footprint shows up in .bss.
 StubHal hal;
-Context context;
-FirmwareMachine machine;
+Controller controller{hal, swarmbot::controller_seed(1, 0)};
 
 }  // namespace
 
 extern "C" [[noreturn]] void firmware_main() {
-    if (!hal.configure().ok() || !hal.activate().ok()) {
+    if (controller.start().is_fault()) {
         for (;;) {
         }
     }
-    machine.start(context);
     for (;;) {
-        const HalStatus status = hal.read(context.snapshot);
-        const bool stale = context.snapshot.age_of(swarmbot::Device::camera) > 0.5f;
-        if (!status.ok() || stale) {
-            machine.enter_fault(context);
-        } else if (machine.in_fault()) {
-            machine.clear_fault(context);
-        }
-        machine.update(context);
-        hal.write(context.commands);
+        controller.tick();  // a fault is handled inside: the machine escapes to Safe Stop
+        if (controller.safe_stopped()) safe_stop_ticks = safe_stop_ticks + 1;
         tick_counter = tick_counter + 1;
     }
 }

@@ -13,7 +13,9 @@ for tool in arm-linux-gnueabi-g++ qemu-arm-static; do
   fi
 done
 
-"$cmake" -S "$src/tests/cross/unit" -B "$bin" -DCMAKE_BUILD_TYPE=Release \
+# No optimisation: it halves the compile time (the suite must stay short), and the point here is
+# the target's ABI (32-bit pointers, soft float, unsigned char...), not its optimiser.
+"$cmake" -S "$src/tests/cross/unit" -B "$bin" -DCMAKE_BUILD_TYPE= \
   -DCMAKE_TOOLCHAIN_FILE="$src/cmake/toolchains/arm-linux-gnueabi.cmake" \
   -DSWARMBOT_SOURCE_DIR="$src" || exit 1
 "$cmake" --build "$bin" -j2 || exit 1

@@ -24,3 +24,4 @@ swarmbot_firmware_test(test_core_noexcept noexcept ${unit_sources})
 target_include_directories(test_core_noexcept PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
 
 swarmbot_firmware_test(test_no_alloc noalloc test_no_alloc.cpp)
+target_include_directories(test_no_alloc PRIVATE "${PROJECT_SOURCE_DIR}/firmware/cortex_m4")

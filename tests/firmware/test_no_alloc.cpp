@@ -1,17 +1,23 @@
 // Zero heap allocations on the per-tick path. This program replaces the global operator
-// new/delete and glibc's malloc family with counting versions, then runs machines for
-// 10,000 updates and asserts that nothing was allocated meanwhile.
+// new/delete and glibc's malloc family with counting versions, then runs a machine for
+// 10,000 updates and the Controller of every strategy for 10,000 ticks, and asserts that
+// nothing was allocated meanwhile.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
+#include <utility>
 
+#include "swarmbot/controller.hpp"
 #include "swarmbot/hal.hpp"
 #include "swarmbot/hsm/machine.hpp"
 #include "swarmbot/hsm/recorder.hpp"
 #include "swarmbot/random.hpp"
+#include "swarmbot/strategies.hpp"
+#include "synthetic_feed.hpp"  // firmware/cortex_m4: the firmware's own sensor stream
 
 // ---- counting allocator -------------------------------------------------------------------
 extern "C" {
@@ -202,4 +208,66 @@ TEST_CASE("a machine allocates nothing over 10,000 updates, transitions and faul
     CHECK(transitions_seen > 1000);
     CHECK(faults == 10);
     CHECK_FALSE(machine.transition_chain_overflowed());
+}
+
+namespace {
+// The firmware's stub HAL: readings from the synthetic feed, commands kept.
+class FeedHal {
+public:
+    explicit FeedHal(std::uint64_t seed) : feed_(seed) {}
+    swarmbot::HalStatus configure() { return {}; }
+    swarmbot::HalStatus activate() { return {}; }
+    swarmbot::HalStatus deactivate() { return {}; }
+    swarmbot::HalStatus read(swarmbot::SensorSnapshot& s) {
+        feed_.fill(s);
+        return {};
+    }
+    swarmbot::HalStatus write(const swarmbot::ActuatorCommands& c) {
+        last = c;
+        return {};
+    }
+    swarmbot::HalStatus status() const { return {}; }
+    swarmbot::ActuatorCommands last{};
+
+private:
+    sbot_firmware::SyntheticFeed feed_;
+};
+}  // namespace
+
+TEMPLATE_TEST_CASE("a Controller allocates nothing over 10,000 ticks, from its start and from every state", "",
+                   swarmbot::strategies::Independent, swarmbot::strategies::Basic, swarmbot::strategies::Preemptive,
+                   swarmbot::strategies::Coordination) {
+    using Controller = swarmbot::Controller<TestType, FeedHal>;
+    using States = typename Controller::machine_type::states;
+    constexpr std::size_t state_count = Controller::machine_type::state_count;
+    constexpr int ticks_per_start_state = 1000;
+
+    FeedHal hal(1);
+    Controller controller(hal, swarmbot::controller_seed(1, 0));
+    std::array<bool, state_count> visited{};
+    std::uint32_t safe_stops = 0;
+    auto run = [&](int ticks) {
+        for (int i = 0; i < ticks; ++i) {
+            controller.tick();
+            visited[controller.machine().active()] = true;
+            if (controller.safe_stopped()) ++safe_stops;
+        }
+    };
+    const Counters c = allocations_during([&] {
+        controller.start();
+        run(updates);
+        // The random feed rarely leads far into self-assembly: also start in every state (the
+        // test hook) so that each state's entry and update run here.
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            ((controller.template start_in<swarmbot::hsm::at_t<I, States>>(), run(ticks_per_start_state)), ...);
+        }(std::make_index_sequence<state_count>{});
+    });
+    CHECK(c.news == 0);
+    CHECK(c.mallocs == 0);
+    std::size_t states_visited = 0;
+    for (bool v : visited) states_visited += v ? 1 : 0;
+    INFO(states_visited << " of " << state_count << " states active after a tick, " << safe_stops << " safe-stop ticks");
+    CHECK(states_visited >= 3);  // the run went through several states...
+    CHECK(safe_stops > 0);       // ...and through the fault escape
+    CHECK(controller.ticks() == static_cast<std::uint64_t>(updates + ticks_per_start_state * static_cast<int>(state_count)));
 }

@@ -1,36 +1,58 @@
 // A consumer of swarmbot, built by the package tests with -fno-exceptions -fno-rtti -Werror:
-// it uses the core through the public headers only and checks a few results.
-#include <swarmbot/hal.hpp>
-#include <swarmbot/random.hpp>
+// it includes the umbrella header, runs a Controller against its own HAL for a few ticks and
+// checks that the run is deterministic.
+#include <swarmbot/swarmbot.hpp>
 
+#include <cstdint>
 #include <cstdio>
 
 namespace {
 class ConsumerHal {
 public:
     swarmbot::HalStatus configure() { return {}; }
-    swarmbot::HalStatus activate() { return {}; }
-    swarmbot::HalStatus deactivate() { return {}; }
-    swarmbot::HalStatus read(swarmbot::SensorSnapshot& s) { s = {}; return {}; }
-    swarmbot::HalStatus write(const swarmbot::ActuatorCommands& c) { last_ = c; return {}; }
+    swarmbot::HalStatus activate() { active_ = true; return {}; }
+    swarmbot::HalStatus deactivate() { active_ = false; return {}; }
+    swarmbot::HalStatus read(swarmbot::SensorSnapshot& s) {
+        if (!active_) return swarmbot::HalStatus::failed(swarmbot::HalError::not_active);
+        s = {};
+        s.camera.light_bearing = 0.5f;
+        return {};
+    }
+    swarmbot::HalStatus write(const swarmbot::ActuatorCommands& c) {
+        last_ = c;
+        ++writes_;
+        return {};
+    }
     swarmbot::HalStatus status() const { return {}; }
 
-private:
     swarmbot::ActuatorCommands last_{};
+    int writes_ = 0;
+
+private:
+    bool active_ = false;
 };
 static_assert(swarmbot::SBotHAL<ConsumerHal>);
+
+// Left track speed after `ticks` ticks of the basic strategy with this seed.
+float run(std::uint64_t seed, int ticks, int& writes) {
+    ConsumerHal hal;
+    swarmbot::Controller<swarmbot::strategies::Basic, ConsumerHal> controller(hal, seed);
+    if (controller.start().is_fault()) return -1.0f;
+    for (int i = 0; i < ticks; ++i) controller.tick();
+    writes = hal.writes_;
+    return hal.last_.left_track_speed;
+}
 }  // namespace
 
 int main() {
-    ConsumerHal hal;
-    swarmbot::SensorSnapshot snapshot;
-    snapshot.proximity[0] = 1;
-    if (!hal.configure().ok() || !hal.activate().ok() || !hal.read(snapshot).ok()) return 1;
-    if (snapshot.proximity[0] != 0) return 1;  // read() replaced the snapshot
-    swarmbot::Random a(7), b(7);
-    for (int i = 0; i < 100; ++i) {
-        if (a.next_u32() != b.next_u32()) return 1;
+    int writes_a = 0, writes_b = 0;
+    const float a = run(7, 20, writes_a);
+    const float b = run(7, 20, writes_b);
+    if (writes_a < 20 || a != b || writes_a != writes_b) {
+        std::printf("swarmbot consumer FAILED: writes %d/%d, speeds %g/%g\n", writes_a, writes_b, double(a), double(b));
+        return 1;
     }
-    std::printf("swarmbot consumer ok (pointer size %u)\n", static_cast<unsigned>(sizeof(void*)));
+    std::printf("swarmbot %s consumer ok (pointer size %u, %d ticks)\n", swarmbot::version,
+                static_cast<unsigned>(sizeof(void*)), writes_a);
     return 0;
 }

@@ -4,7 +4,9 @@
 #                    (optionally with TOOLCHAIN, running the consumer through its emulator)
 #   add_subdirectory configure, build and run the add_subdirectory consumer on SOURCE_DIR
 #   pkg_config       compile and run a consumer with `pkg-config --cflags swarmbot` from PREFIX
-# Common inputs: WORK (scratch dir), CXX (compiler of the host build), BUILD_TYPE.
+# Common inputs: WORK (scratch dir), CXX (compiler of the host build), BUILD_TYPE (of the
+# build being installed). Consumers build without optimisation: they are about compiling and
+# linking against the package, and this keeps them fast.
 cmake_minimum_required(VERSION 3.25)
 if(NOT BUILD_TYPE)
   set(BUILD_TYPE Release)
@@ -20,7 +22,7 @@ endfunction()
 
 function(configure_build_run source build)
   file(REMOVE_RECURSE "${build}")
-  run(${CMAKE_COMMAND} -S "${source}" -B "${build}" -DCMAKE_BUILD_TYPE=${BUILD_TYPE} ${ARGN})
+  run(${CMAKE_COMMAND} -S "${source}" -B "${build}" -DCMAKE_BUILD_TYPE= ${ARGN})
   run(${CMAKE_COMMAND} --build "${build}" --target consumer -j2)
   # The consumer registers itself as its only CTest, so a cross-built one runs through the
   # toolchain's emulator.

@@ -17,8 +17,8 @@ if(SWARMBOT_EXPECTED_PREFIX)
 endif()
 message(STATUS "swarmbot ${swarmbot_VERSION} from ${swarmbot_DIR}, pointer size ${CMAKE_SIZEOF_VOID_P}")
 
-# One translation unit that includes every installed header: the install is complete and each
-# header compiles from the installed tree.
+# One translation unit that includes every installed header (the install is complete and each
+# header compiles from the installed tree), then the consumer's code.
 get_filename_component(prefix "${swarmbot_DIR}/../../.." ABSOLUTE)
 set(header_root "${prefix}/include")
 file(GLOB_RECURSE headers RELATIVE "${header_root}" "${header_root}/swarmbot/*.hpp")
@@ -32,9 +32,10 @@ set(all_headers "// Generated: every installed swarmbot header.\n")
 foreach(h IN LISTS headers)
   string(APPEND all_headers "#include <${h}>\n")
 endforeach()
-file(CONFIGURE OUTPUT all_headers.cpp CONTENT "${all_headers}")
+string(APPEND all_headers "#include \"${CMAKE_CURRENT_LIST_DIR}/../consumer_main.cpp\"\n")
+file(CONFIGURE OUTPUT consumer.cpp CONTENT "${all_headers}")
 
-add_executable(consumer "${CMAKE_CURRENT_LIST_DIR}/../consumer_main.cpp" "${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp")
+add_executable(consumer "${CMAKE_CURRENT_BINARY_DIR}/consumer.cpp")
 target_compile_options(consumer PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
 target_link_libraries(consumer PRIVATE swarmbot::core)
 if(NOT CONSUMER_CORE_ONLY)

@@ -1,0 +1,10 @@
+# Benchmarks (label `bench`). bench_hsm lands in bin/ with the other programs; its CTest runs
+# a short version (the full 10^7 updates: `bin/bench_hsm`).
+add_executable(bench_hsm bench_hsm.cpp)
+target_link_libraries(bench_hsm PRIVATE swarmbot::core)
+swarmbot_warnings(bench_hsm)
+
+add_test(NAME bench.hsm COMMAND bench_hsm --updates 100000)
+# Passes when both machines agree (exit status 0); the timings are reported, not judged, as a
+# short run on a shared machine is too noisy for a threshold.
+set_tests_properties(bench.hsm PROPERTIES LABELS bench TIMEOUT 120)
