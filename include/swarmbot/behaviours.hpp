@@ -37,19 +37,24 @@ inline void align_tracks_with_turret(ActuatorCommands& cmd, const Percepts& p, c
     cmd.turret_rotation_speed = std::clamp(-prm.turret_gain * p.turret_angle, -prm.max_turret_speed, prm.max_turret_speed);
 }
 
-// Differential steering towards `bearing` at forward speed `speed` (m/s).
-inline void head_towards(ActuatorCommands& cmd, const Percepts& p, const Parameters& prm, float bearing, float speed) {
+// Differential steering towards `bearing` at forward speed `speed` (m/s). Beyond
+// `turn_in_place` of error the s-bot turns on the spot instead of driving an arc.
+inline void head_towards(ActuatorCommands& cmd, const Percepts& p, const Parameters& prm, float bearing, float speed,
+                         float turn_in_place) {
     const float error = wrap_angle(bearing - p.turret_angle);  // in the tracks' frame
-    if (std::fabs(error) > prm.turn_in_place_bearing) {
+    if (std::fabs(error) > turn_in_place) {
         const float spin = (error > 0.0f ? 1.0f : -1.0f) * 0.5f * speed;
         cmd.left_track_speed = clamp_speed(-spin, prm);
         cmd.right_track_speed = clamp_speed(spin, prm);
         return;
     }
     const float turn = prm.turn_gain * error * speed * 0.5f;
-    const float forward = speed * (1.0f - 0.5f * std::fabs(error) / prm.turn_in_place_bearing);
+    const float forward = speed * (1.0f - 0.5f * std::fabs(error) / turn_in_place);
     cmd.left_track_speed = clamp_speed(forward - turn, prm);
     cmd.right_track_speed = clamp_speed(forward + turn, prm);
+}
+inline void head_towards(ActuatorCommands& cmd, const Percepts& p, const Parameters& prm, float bearing, float speed) {
+    head_towards(cmd, p, prm, bearing, speed, prm.turn_in_place_bearing);
 }
 
 // A connected s-bot's turret is fixed in the swarm-bot: rotate the tracks relative to the

@@ -45,6 +45,7 @@ struct Parameters {
     // ---- Anti Phototaxis (seed: "a set time-period at a reduced speed"; our choices) ----
     float anti_phototaxis_duration = 6.0f;  // s
     float anti_phototaxis_speed_fraction = 0.6f;
+    float careful_turn_bearing = deg_to_rad(20.0f);  // on a slope: turn on the spot until this close
 
     // ---- Aggregate ----
     float seed_probability = 0.04f;  // seed: per time step, when green is close and no red is seen

@@ -9,6 +9,9 @@ namespace swarmbot {
 // State Anti Phototaxis (green LEDs): retreat from the light (and the hill) at reduced speed
 // for a set time, then -> Aggregate. Pauses, instead of avoiding, while an obstacle is in its
 // path, so as not to collide with s-bots still approaching the hill.
+// While it stands on the hill's slope it retreats straight downhill (the accelerometer says
+// which way that is), turning on the spot until it faces that way: driving an arc, or away
+// from the light across an oblique slope, would climb on and tip a lone s-bot.
 template <class X>
 struct AntiPhototaxis {
     static constexpr const char* name = "Anti Phototaxis";
@@ -33,15 +36,17 @@ struct AntiPhototaxis {
             return;
         }
         behaviours::align_tracks_with_turret(c.command, p, prm);
-        const float away = p.light_visible ? p.light_bearing + pi : 0.0f;
+        const bool on_slope = p.hill_detected;
+        const float away = on_slope ? p.uphill_bearing + pi : (p.light_visible ? p.light_bearing + pi : 0.0f);
+        const float turn_limit = on_slope ? prm.careful_turn_bearing : prm.turn_in_place_bearing;
         // The path is where the tracks drive; turning on the spot towards `away` moves nowhere.
-        const bool turning_on_spot = std::fabs(wrap_angle(away - p.turret_angle)) > prm.turn_in_place_bearing;
+        const bool turning_on_spot = std::fabs(wrap_angle(away - p.turret_angle)) > turn_limit;
         paused = !turning_on_spot && p.obstacle_towards(p.turret_angle, prm.path_half_width);
         if (paused) {
             behaviours::stop_tracks(c.command);
             return;
         }
-        behaviours::head_towards(c.command, p, prm, away, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
+        behaviours::head_towards(c.command, p, prm, away, prm.max_track_speed * prm.anti_phototaxis_speed_fraction, turn_limit);
     }
 };
 
