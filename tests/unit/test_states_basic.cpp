@@ -133,6 +133,22 @@ TEST_CASE("Anti Phototaxis: pauses (does not avoid) while an obstacle is in its 
     CHECK(h.command.left_track_speed > 0.0f);
 }
 
+TEST_CASE("Anti Phototaxis on a slope: turns on the spot to face downhill, then retreats straight down") {
+    StateHarness<B> h;
+    h.start_in<AntiPhototaxis<B>>();
+    h.percepts = light_ahead(0.0f);
+    h.percepts.hill_detected = true;
+    h.percepts.inclination = deg_to_rad(12.0f);
+    h.percepts.uphill_bearing = deg_to_rad(60.0f);  // an oblique slope: downhill is at -120 deg
+    h.percepts.turret_angle = deg_to_rad(-150.0f);  // 30 deg off downhill (and 30 deg off "away from the light")
+    h.step();
+    CHECK(h.command.left_track_speed == Approx(-h.command.right_track_speed));  // turning on the spot
+    h.percepts.turret_angle = deg_to_rad(-125.0f);
+    h.step();
+    CHECK(h.command.left_track_speed > 0.0f);
+    CHECK(h.command.right_track_speed > 0.0f);
+}
+
 TEST_CASE("Aggregate: green, and red close -> Self Assemble (red has precedence over green)") {
     StateHarness<B> h;
     h.start_in<Aggregate<B>>();
