@@ -1,0 +1,81 @@
+// libFuzzer target: arbitrary frame sequences into the host's decoder and snapshot assembler
+// (and the board-side command decoder and the error-frame decoder). Input: records of 12
+// bytes: [flags][id low][id high][len][8 data bytes]; flags bit 0 extended, bit 1 remote,
+// bit 2 error frame, bit 3 "end of tick" (build a snapshot, check it, advance). Invariants
+// that must hold whatever arrives are checked with __builtin_trap().
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "swarmbot/hal/socketcan/can_error.hpp"
+#include "swarmbot/hal/socketcan/codec.hpp"
+#include "swarmbot/hal/socketcan/snapshot_assembler.hpp"
+
+using namespace swarmbot;
+using namespace swarmbot::socketcan;
+
+namespace {
+void check(bool ok) {
+    if (!ok) __builtin_trap();
+}
+
+void check_snapshot(const SensorSnapshot& s, const SnapshotAssembler& a) {
+    check(s.camera.count <= max_blobs);
+    for (std::size_t i = 0; i < s.camera.count; ++i) {
+        const Blob& b = s.camera.blobs[i];
+        check(b.colour != Colour::off && static_cast<unsigned>(b.colour) < colour_count);
+        check(b.bearing >= -pi && b.bearing < pi);
+        check(b.distance >= 0.0f && b.distance <= 0.6f + 1e-4f);
+    }
+    check(s.camera.light_bearing >= -pi && s.camera.light_bearing < pi);
+    check(s.turret_angle >= -pi && s.turret_angle < pi);
+    check(std::abs(s.left_track_speed) <= 0.5f + 1e-4f && std::abs(s.right_track_speed) <= 0.5f + 1e-4f);
+    check(s.gripper.aperture >= 0.0f && s.gripper.aperture <= 1.0f + 1e-4f);
+    for (auto p : s.proximity) check(p <= proximity_raw_max);
+    for (int i = 0; i < 3; ++i) check(std::isfinite(s.accelerometer[i]) && std::abs(s.accelerometer[i]) <= 19.62f);
+    for (float age : s.age) check(age >= 0.0f);
+    const HalStatus h = a.health();
+    check(h.ok() || h.is_fault());
+    check(static_cast<unsigned>(h.device) < device_count);
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    SnapshotAssembler host;
+    CommandDecoder board;
+    SensorSnapshot snapshot;
+    std::uint32_t malformed = 0;
+    for (std::size_t at = 0; at + 12 <= size; at += 12) {
+        const std::uint8_t flags = data[at];
+        Frame f;
+        f.extended = flags & 1u;
+        f.remote = flags & 2u;
+        f.error = flags & 4u;
+        f.id = static_cast<std::uint32_t>(data[at + 1]) | (static_cast<std::uint32_t>(data[at + 2]) << 8);
+        f.len = data[at + 3];
+        std::memcpy(f.data.data(), data + at + 4, 8);
+        if (f.error) {
+            const CanError e = decode_error_frame(f);
+            check(e.kind != CanErrorKind::none && e.has(e.kind));
+            continue;
+        }
+        const Classified c = classify(f);
+        const FeedResult r = host.feed(f);
+        if (r == FeedResult::malformed) ++malformed;
+        if (!c.valid) check(r != FeedResult::accepted);
+        board.feed(f);
+        if (flags & 8u) {
+            host.build(snapshot);
+            check_snapshot(snapshot, host);
+            host.advance();
+        }
+    }
+    check(host.malformed().total() == malformed);
+    host.build(snapshot);
+    check_snapshot(snapshot, host);
+    const ActuatorCommands& cmd = board.commands();
+    check(std::abs(cmd.left_track_speed) <= 0.5f + 1e-4f);
+    check(static_cast<unsigned>(cmd.gripper) <= 2);
+    return 0;
+}
