@@ -5,8 +5,9 @@
 // optimiser can delete nothing, and both must end in the same state with the same
 // accumulator and transition count (checked: exit status 1 otherwise).
 //
-//   bench_hsm [--updates N] [--repeat R]
+//   bench_hsm [--updates N] [--repeat R] [--only switch|hsm]
 // prints: bench_hsm switch_ns=<ns per update> hsm_ns=<ns per update> ratio=<hsm/switch> ...
+// --only runs one machine (for instruction counts: valgrind --tool=callgrind bench_hsm --only hsm).
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -218,23 +219,42 @@ std::uint64_t parse_count(const char* option, const char* text, std::uint64_t ma
 int main(int argc, char** argv) {
     std::uint64_t updates = 10'000'000;
     std::uint64_t repeat = 3;
+    const char* only = nullptr;
     for (int i = 1; i < argc; ++i) {
         const char* a = argv[i];
         if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {
             std::printf(
-                "usage: bench_hsm [--updates N] [--repeat R]\n"
+                "usage: bench_hsm [--updates N] [--repeat R] [--only switch|hsm]\n"
                 "  Times swarmbot's hsm engine against a hand-written enum+switch machine of the same\n"
                 "  shape, N updates each (default 10000000), best of R runs (default 3), and prints\n"
                 "  nanoseconds per update for both and their ratio (hsm/switch). Exit status 1 if the\n"
-                "  two machines disagree on the final state, accumulator or transition count.\n");
+                "  two machines disagree on the final state, accumulator or transition count.\n"
+                "  --only switch|hsm runs just one machine and prints its figures (no comparison).\n");
             return 0;
         } else if (std::strcmp(a, "--updates") == 0) {
             updates = parse_count(a, i + 1 < argc ? argv[++i] : nullptr, 1'000'000'000'000ull);
         } else if (std::strcmp(a, "--repeat") == 0) {
             repeat = parse_count(a, i + 1 < argc ? argv[++i] : nullptr, 100);
+        } else if (std::strcmp(a, "--only") == 0) {
+            only = i + 1 < argc ? argv[++i] : nullptr;
+            if (only == nullptr) usage_error("missing value for", a);
+            if (std::strcmp(only, "switch") != 0 && std::strcmp(only, "hsm") != 0) usage_error("--only takes switch or hsm, not", only);
         } else {
             usage_error("unknown argument", a);
         }
+    }
+
+    if (only != nullptr) {
+        const bool hsm_only = std::strcmp(only, "hsm") == 0;
+        Result best{};
+        for (std::uint64_t r = 0; r < repeat; ++r) {
+            const Result x = hsm_only ? run_engine(updates) : run_switch(updates);
+            if (r == 0 || x.ns_per_update < best.ns_per_update) best = x;
+        }
+        std::printf("bench_hsm %s_ns=%.3f updates=%llu repeat=%llu transitions=%u final=%s\n", only, best.ns_per_update,
+                    static_cast<unsigned long long>(updates), static_cast<unsigned long long>(repeat),
+                    static_cast<unsigned>(best.ctx.transitions), best.final_state);
+        return 0;
     }
 
     Result best_switch{}, best_engine{};

@@ -1,6 +1,7 @@
 # Cross builds (label `cross`), each a sub-build inside this build tree:
 #  - cross.unit_armv5te: the unit tests built for the s-bot's ARMv5TE Linux, run under qemu;
-#  - cross.firmware_cortex_m4: the bare-metal Cortex-M4 program, built and its size printed.
+#  - cross.firmware_cortex_m4: the bare-metal Cortex-M4 program, one image per strategy,
+#    built, sized and checked for heap, exception and RTTI symbols.
 # Both are skipped (exit 77) when their toolchain is not installed. Each builds with -j2, so
 # CTest gives it both cores (PROCESSORS 2).
 set(cross_dir "${CMAKE_CURRENT_BINARY_DIR}")

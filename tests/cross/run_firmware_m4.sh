@@ -1,7 +1,7 @@
 #!/bin/sh
-# CTest `cross.firmware_cortex_m4`: build the bare-metal program firmware/cortex_m4 with the
-# arm-none-eabi toolchain in a sub-build, print its size, and check the image: it links no
-# heap allocator and no exception machinery.
+# CTest `cross.firmware_cortex_m4`: build the bare-metal program firmware/cortex_m4 (one image
+# per strategy) with the arm-none-eabi toolchain in a sub-build, print the sizes, and check
+# each image: it links no heap allocator, no exception machinery and no RTTI.
 # Usage: run_firmware_m4.sh <source dir> <sub-build dir> <cmake>
 # Exit status 77 (the test's SKIP_RETURN_CODE) when the toolchain is missing.
 set -u
@@ -23,17 +23,24 @@ fi
   -DSWARMBOT_SOURCE_DIR="$src" || exit 1
 "$cmake" --build "$bin" -j2 || exit 1
 
-elf=$bin/sbot_cortex_m4.elf
-arm-none-eabi-size "$elf" || exit 1
-text=$(arm-none-eabi-size "$elf" | awk 'NR == 2 { print $1 }')
-echo "sbot_cortex_m4 text_bytes=$text"
-
-# Symbols that must not be in the image: heap allocation, exceptions, RTTI.
-forbidden=$(arm-none-eabi-nm "$elf" | awk '{ print $NF }' |
-  grep -E '^(malloc|_malloc_r|calloc|realloc|free|_free_r|_sbrk|_Znw.*|_Zna.*|__cxa_allocate_exception|__cxa_throw|__gxx_personality_v0|_ZTI.*)$')
-if [ -n "$forbidden" ]; then
-  echo "FAILED: the firmware image links forbidden symbols:"
-  echo "$forbidden"
+# One image per strategy. Symbols that must not be in any: heap allocation, exceptions, RTTI.
+status=0
+images=$(ls "$bin"/sbot_cortex_m4_*.elf 2>/dev/null)
+if [ -z "$images" ]; then
+  echo "FAILED: no firmware image in $bin"
   exit 1
 fi
-echo "no heap, exception or RTTI symbols in the image"
+arm-none-eabi-size $images || exit 1
+for elf in $images; do
+  name=$(basename "$elf" .elf)
+  text=$(arm-none-eabi-size "$elf" | awk 'NR == 2 { print $1 }')
+  echo "$name text_bytes=$text"
+  forbidden=$(arm-none-eabi-nm "$elf" | awk '{ print $NF }' |
+    grep -E '^(malloc|_malloc_r|calloc|realloc|free|_free_r|_sbrk|_Znw.*|_Zna.*|__cxa_allocate_exception|__cxa_throw|__gxx_personality_v0|_ZTI.*)$')
+  if [ -n "$forbidden" ]; then
+    echo "FAILED: $name links forbidden symbols:" $forbidden
+    status=1
+  fi
+done
+[ $status -eq 0 ] && echo "no heap, exception or RTTI symbols in any image"
+exit $status

@@ -1,11 +1,15 @@
 # Consumer of an installed swarmbot, found with find_package(CONFIG) in a fresh prefix.
 # -DSWARMBOT_EXPECTED_PREFIX=<prefix>: fail unless swarmbot was found there (not elsewhere).
-# -DCONSUMER_CORE_ONLY=ON: use only swarmbot::core and its headers (32-bit consumers: a
-# backend's compiled library, if any, is built for the host).
+# -DEXPECTED_POINTER_SIZE=<n>: fail unless this consumer's pointers have n bytes.
+# Built for the host and, with the armel toolchain, for the s-bot's 32-bit ARM (the robot runs
+# the SocketCAN backend, so the backends are part of that check too; they are header-only, as
+# the version file's ARCH_INDEPENDENT promises).
 cmake_minimum_required(VERSION 3.25)
 project(swarmbot_find_package_consumer LANGUAGES CXX)
-option(CONSUMER_CORE_ONLY "Use only swarmbot::core" OFF)
 
+if(EXPECTED_POINTER_SIZE AND NOT CMAKE_SIZEOF_VOID_P EQUAL EXPECTED_POINTER_SIZE)
+  message(FATAL_ERROR "pointer size ${CMAKE_SIZEOF_VOID_P}, expected ${EXPECTED_POINTER_SIZE}")
+endif()
 find_package(swarmbot 0.1 CONFIG REQUIRED)
 if(SWARMBOT_EXPECTED_PREFIX)
   file(REAL_PATH "${swarmbot_DIR}" found_dir)
@@ -22,9 +26,6 @@ message(STATUS "swarmbot ${swarmbot_VERSION} from ${swarmbot_DIR}, pointer size 
 get_filename_component(prefix "${swarmbot_DIR}/../../.." ABSOLUTE)
 set(header_root "${prefix}/include")
 file(GLOB_RECURSE headers RELATIVE "${header_root}" "${header_root}/swarmbot/*.hpp")
-if(CONSUMER_CORE_ONLY)
-  list(FILTER headers EXCLUDE REGEX "^swarmbot/hal/")
-endif()
 if(NOT headers)
   message(FATAL_ERROR "no swarmbot headers installed under ${header_root}")
 endif()
@@ -37,14 +38,11 @@ file(CONFIGURE OUTPUT consumer.cpp CONTENT "${all_headers}")
 
 add_executable(consumer "${CMAKE_CURRENT_BINARY_DIR}/consumer.cpp")
 target_compile_options(consumer PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Werror)
-target_link_libraries(consumer PRIVATE swarmbot::core)
-if(NOT CONSUMER_CORE_ONLY)
-  # Every backend the package exports (header-only or compiled) links into a plain consumer.
-  get_directory_property(imported IMPORTED_TARGETS)
-  list(FILTER imported INCLUDE REGEX "^swarmbot::")
-  message(STATUS "swarmbot targets: ${imported}")
-  target_link_libraries(consumer PRIVATE ${imported})
-endif()
+# Every target the package exports links into the consumer.
+get_directory_property(imported IMPORTED_TARGETS)
+list(FILTER imported INCLUDE REGEX "^swarmbot::")
+message(STATUS "swarmbot targets: ${imported}")
+target_link_libraries(consumer PRIVATE ${imported})
 
 enable_testing()
 add_test(NAME consumer COMMAND consumer)
