@@ -1,0 +1,10 @@
+# evolve_self_assembly: evolves the self-assembly perceptron in the kinematic mock (needs it).
+if(NOT TARGET swarmbot::hal_mock)
+  return()
+endif()
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_executable(evolve_self_assembly main.cpp)
+target_link_libraries(evolve_self_assembly PRIVATE swarmbot::hal_mock CLI11::CLI11 Threads::Threads)
+swarmbot_warnings(evolve_self_assembly)
