@@ -1,0 +1,112 @@
+#pragma once
+// MockHAL: one robot's view of the mock world, satisfying swarmbot::SBotHAL.
+//
+// Lifecycle (as a real backend): configure() -> activate() -> read()/write() each tick ->
+// deactivate(). read() and write() outside the active state return not_configured/not_active
+// errors and change nothing. activate() and deactivate() command the safe state (tracks and
+// turret stopped, gripper unchanged, LEDs off). read() builds a fresh snapshot from the world as
+// it is now (every age 0, camera complete, light visible); write() stores the commands that the
+// next World::step() applies. A command with a non-finite speed is refused: the robot is put in
+// the safe state and write() reports a device_error fault for the device concerned.
+// Sensor noise uses a per-robot generator seeded from the world seed and the robot index, so
+// results do not depend on the order in which robots read.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "swarmbot/hal.hpp"
+#include "swarmbot/random.hpp"
+#include "swarmbot/hal/mock/accelerometer_sensor.hpp"
+#include "swarmbot/hal/mock/camera_sensor.hpp"
+#include "swarmbot/hal/mock/gripper.hpp"
+#include "swarmbot/hal/mock/proximity_sensor.hpp"
+#include "swarmbot/hal/mock/world_state.hpp"
+
+namespace swarmbot::mock {
+
+class MockHAL {
+public:
+    enum class Lifecycle : std::uint8_t { unconfigured, inactive, active };
+
+    MockHAL() = default;
+    MockHAL(WorldState* world, std::size_t index)
+        : world_(world), index_(index), noise_(world->params.seed ^ (0xD1B54A32D192ED03ull * (index + 1))) {}
+
+    HalStatus configure() {
+        if (world_ == nullptr) return remember(HalStatus::failed(HalError::not_configured));
+        if (lifecycle_ == Lifecycle::active) return remember(HalStatus::failed(HalError::not_configured));
+        lifecycle_ = Lifecycle::inactive;
+        return remember(HalStatus::good());
+    }
+
+    HalStatus activate() {
+        if (lifecycle_ == Lifecycle::unconfigured) return remember(HalStatus::failed(HalError::not_configured));
+        command_safe_state();
+        lifecycle_ = Lifecycle::active;
+        return remember(HalStatus::good());
+    }
+
+    HalStatus deactivate() {
+        if (lifecycle_ != Lifecycle::active) return remember(HalStatus::failed(HalError::not_active));
+        command_safe_state();
+        lifecycle_ = Lifecycle::inactive;
+        return remember(HalStatus::good());
+    }
+
+    HalStatus read(SensorSnapshot& snapshot) {
+        if (HalStatus s = check_active(); !s.ok()) return remember(s);
+        WorldState& w = *world_;
+        w.ensure_grid();
+        const RobotState& r = w.robots[index_];
+        snapshot.proximity = proximity_readings(w, index_, noise_);
+        camera_reading(w, index_, snapshot.camera, noise_);
+        snapshot.accelerometer = accelerometer_reading(w, index_, noise_);
+        snapshot.gripper = gripper_reading(w, index_);
+        snapshot.turret_angle = static_cast<float>(r.track_angle);
+        snapshot.left_track_speed = r.measured_left;
+        snapshot.right_track_speed = r.measured_right;
+        snapshot.age.fill(0.0f);
+        return remember(HalStatus::good());
+    }
+
+    HalStatus write(const ActuatorCommands& commands) {
+        if (HalStatus s = check_active(); !s.ok()) return remember(s);
+        if (!std::isfinite(commands.left_track_speed) || !std::isfinite(commands.right_track_speed)) {
+            command_safe_state();
+            return remember(HalStatus::failed(HalError::device_error, Device::traction));
+        }
+        if (!std::isfinite(commands.turret_rotation_speed)) {
+            command_safe_state();
+            return remember(HalStatus::failed(HalError::device_error, Device::turret));
+        }
+        world_->commands[index_] = commands;
+        return remember(HalStatus::good());
+    }
+
+    HalStatus status() const { return status_; }
+    Lifecycle lifecycle() const { return lifecycle_; }
+    std::size_t index() const { return index_; }
+
+private:
+    HalStatus check_active() const {
+        if (world_ == nullptr || lifecycle_ == Lifecycle::unconfigured) return HalStatus::failed(HalError::not_configured);
+        if (lifecycle_ != Lifecycle::active) return HalStatus::failed(HalError::not_active);
+        return HalStatus::good();
+    }
+    void command_safe_state() { world_->commands[index_] = ActuatorCommands::safe(); }
+    HalStatus remember(HalStatus s) {
+        status_ = s;
+        return s;
+    }
+
+    WorldState* world_ = nullptr;
+    std::size_t index_ = 0;
+    Random noise_{};
+    Lifecycle lifecycle_ = Lifecycle::unconfigured;
+    HalStatus status_{};
+};
+
+static_assert(SBotHAL<MockHAL>);
+
+}  // namespace swarmbot::mock

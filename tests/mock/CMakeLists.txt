@@ -1,0 +1,38 @@
+# Tests of the kinematic mock backend (swarmbot::hal_mock).
+swarmbot_catch_test(test_mock_unit LABEL unit
+  SOURCES test_validation.cpp test_terrain.cpp test_placement.cpp test_kinematics.cpp
+          test_gripper.cpp test_sensors.cpp test_mock_hal.cpp test_swarmbot.cpp
+  LIBS swarmbot::hal_mock)
+swarmbot_catch_test(test_mock_allocation LABEL unit SOURCES test_no_allocation.cpp LIBS swarmbot::hal_mock)
+swarmbot_catch_test(test_mock_integration LABEL integration
+  SOURCES test_toppling.cpp test_collisions.cpp test_determinism.cpp
+  LIBS swarmbot::hal_mock)
+
+# Every public header compiles on its own (one tiny translation unit per header).
+file(GLOB mock_headers RELATIVE "${PROJECT_SOURCE_DIR}/hal/mock/include"
+     "${PROJECT_SOURCE_DIR}/hal/mock/include/swarmbot/hal/mock/*.hpp")
+set(mock_header_tus "")
+foreach(header IN LISTS mock_headers)
+  string(MAKE_C_IDENTIFIER "${header}" id)
+  set(tu "${CMAKE_CURRENT_BINARY_DIR}/header_tus/${id}.cpp")
+  set(content "#include <${header}>\n")
+  if(EXISTS "${tu}")
+    file(READ "${tu}" old)
+  else()
+    set(old "")
+  endif()
+  if(NOT old STREQUAL content)
+    file(WRITE "${tu}" "${content}")
+  endif()
+  list(APPEND mock_header_tus "${tu}")
+endforeach()
+add_library(test_mock_headers OBJECT ${mock_header_tus})
+target_link_libraries(test_mock_headers PRIVATE swarmbot::hal_mock)
+swarmbot_warnings(test_mock_headers)
+
+# bench_mock: built into build/bin/ (top-level CMAKE_RUNTIME_OUTPUT_DIRECTORY), label bench.
+add_executable(bench_mock bench_mock.cpp)
+target_link_libraries(bench_mock PRIVATE swarmbot::hal_mock)
+swarmbot_warnings(bench_mock)
+add_test(NAME bench_mock COMMAND bench_mock)
+set_tests_properties(bench_mock PROPERTIES LABELS bench)

@@ -1,0 +1,152 @@
+// bench_mock: robot-steps per second of the kinematic mock at constant density.
+//
+// For each swarm size a square arena is sized for about 4 robots per m^2 and robots are placed
+// over the whole arena. Each tick every robot reads its full snapshot (proximity, camera with all
+// 8 LEDs lit, accelerometer, gripper), computes a trivial random-walk command and writes it; then
+// the world steps. A robot-step is one robot for one 100 ms tick, sensors included.
+// Prints one line per size: robots=N robot_steps_per_s=X
+// Time is the process's CPU time (one thread: the cost on one core, unaffected by other
+// processes competing for the machine), measured after a warm-up of a tenth of the ticks.
+
+#include <ctime>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "swarmbot/hal/mock/mock.hpp"
+
+namespace {
+
+using namespace swarmbot;
+using namespace swarmbot::mock;
+
+void usage(std::FILE* f) {
+    std::fprintf(f,
+                 "usage: bench_mock [--robot-steps N] [--seed S] [--sizes a,b,...]\n"
+                 "  --robot-steps N  robot-steps measured per swarm size (default 300000)\n"
+                 "  --seed S         world and random-walk seed (default 1)\n"
+                 "  --sizes LIST     comma-separated swarm sizes (default 3,30,300,3000)\n"
+                 "Prints: robots=N robot_steps_per_s=X per size (per second of CPU time, one core).\n"
+                 "Worlds have about 4 robots per m^2; every robot reads all sensors each tick.\n");
+}
+
+bool parse_u64(const char* s, std::uint64_t& out) {
+    if (s == nullptr || *s == '\0' || *s == '-') return false;
+    char* end = nullptr;
+    unsigned long long v = std::strtoull(s, &end, 10);
+    if (*end != '\0') return false;
+    out = v;
+    return true;
+}
+
+double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+int bad_argument(const char* name, const char* why) {
+    std::fprintf(stderr, "bench_mock: bad argument %s: %s\n", name, why);
+    return 2;
+}
+
+// Returns robot-steps per second, or a negative value if the world could not be made.
+double run(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, std::uint64_t& hash_out) {
+    WorldParams p;
+    const double side = std::sqrt(static_cast<double>(robots) / 4.0);  // 4 robots per m^2
+    p.arena_length = side < 0.8 ? 0.8 : side;
+    p.arena_width = p.arena_length;
+    p.start_zone = Zone{{0.5 * p.arena_length, 0.5 * p.arena_width}, p.arena_length, p.arena_width};
+    p.light = {p.arena_length - 0.05, 0.5 * p.arena_width};
+    p.robots = robots;
+    p.seed = seed;
+    WorldResult r = World::create(p);
+    if (!r.ok()) {
+        std::fprintf(stderr, "bench_mock: world for %zu robots: %s %s\n", robots, r.error().parameter, r.error().reason);
+        return -1.0;
+    }
+    World w = std::move(r).world();
+    for (std::size_t i = 0; i < robots; ++i) {
+        w.hal(i).configure();
+        w.hal(i).activate();
+    }
+    Random walk(seed * 7919u + 17u);
+    std::vector<ActuatorCommands> cmd(robots);
+    for (std::size_t i = 0; i < robots; ++i) cmd[i].leds.fill(static_cast<Colour>(1 + i % 3));
+    SensorSnapshot snap;
+    const std::uint64_t ticks = robot_steps / robots + 1;
+    const std::uint64_t warmup = ticks / 10 + 1;
+    double checksum = 0.0;
+    auto tick_all = [&] {
+        for (std::size_t i = 0; i < robots; ++i) {
+            w.hal(i).read(snap);
+            checksum += snap.camera.count + snap.proximity[0];
+            // Random walk: keep going, occasionally pick new track speeds; back off when close.
+            if (walk.chance(0.05f) || snap.proximity[0] > 1000) {
+                cmd[i].left_track_speed = walk.uniform(-0.15f, 0.15f);
+                cmd[i].right_track_speed = walk.uniform(-0.15f, 0.15f);
+            }
+            w.hal(i).write(cmd[i]);
+        }
+        w.step();
+    };
+    for (std::uint64_t t = 0; t < warmup; ++t) tick_all();
+    const double t0 = cpu_seconds();
+    for (std::uint64_t t = 0; t < ticks; ++t) tick_all();
+    const double t1 = cpu_seconds();
+    hash_out = w.trajectory_hash() ^ static_cast<std::uint64_t>(checksum);
+    const double seconds = t1 - t0;
+    return static_cast<double>(ticks * robots) / seconds;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::uint64_t robot_steps = 300000, seed = 1;
+    std::vector<std::size_t> sizes{3, 30, 300, 3000};
+    for (int a = 1; a < argc; ++a) {
+        const std::string arg = argv[a];
+        if (arg == "--help" || arg == "-h") {
+            usage(stdout);
+            return 0;
+        }
+        if (arg == "--robot-steps" || arg == "--seed" || arg == "--sizes") {
+            if (a + 1 >= argc) return bad_argument(arg.c_str(), "missing value");
+            const char* v = argv[++a];
+            if (arg == "--robot-steps") {
+                if (!parse_u64(v, robot_steps) || robot_steps == 0 || robot_steps > 1000000000ull)
+                    return bad_argument("--robot-steps", "must be an integer in [1, 1e9]");
+            } else if (arg == "--seed") {
+                if (!parse_u64(v, seed)) return bad_argument("--seed", "must be a non-negative integer");
+            } else {
+                sizes.clear();
+                std::string list = v;
+                std::size_t start = 0;
+                while (start <= list.size()) {
+                    std::size_t comma = list.find(',', start);
+                    std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+                    std::uint64_t n = 0;
+                    if (!parse_u64(item.c_str(), n) || n == 0 || n > 100000)
+                        return bad_argument("--sizes", "must be comma-separated integers in [1, 100000]");
+                    sizes.push_back(static_cast<std::size_t>(n));
+                    if (comma == std::string::npos) break;
+                    start = comma + 1;
+                }
+            }
+            continue;
+        }
+        return bad_argument(arg.c_str(), "unknown option (see --help)");
+    }
+    for (std::size_t n : sizes) {
+        std::uint64_t hash = 0;
+        const double rate = run(n, robot_steps, seed, hash);
+        if (rate < 0.0) return 1;
+        std::printf("robots=%zu robot_steps_per_s=%.0f\n", n, rate);
+        std::fflush(stdout);
+    }
+    return 0;
+}
