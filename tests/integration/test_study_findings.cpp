@@ -1,0 +1,64 @@
+// The study's qualitative findings on the default matrix (4 strategies x 4 scenarios x 20
+// trials x 3 s-bots, the same run `hill_crossing` makes with no flags). Only the findings the
+// model currently reproduces are asserted here; the README's results table lists all of them,
+// with the ones not reproduced yet and why.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <vector>
+
+#include "swarmbot/experiment/experiment.hpp"
+
+using namespace swarmbot::experiment;
+
+namespace {
+const std::vector<CellSummary>& matrix() {
+    static const std::vector<CellSummary> cells = [] {
+        std::vector<StrategyId> strategies(std::begin(all_strategies), std::end(all_strategies));
+        std::vector<Scenario> scenarios(std::begin(default_scenarios), std::end(default_scenarios));
+        auto summary = summarise(run_trials(build_trials(strategies, scenarios, default_trials_per_cell, 1), 2));
+        for (const CellSummary& c : summary) {
+            std::printf("matrix: %-12s slope=%2.0f angle=%2.0f success=%.2f median_s=%.1f toppled=%.2f assembled=%.2f\n",
+                        strategy_name(c.strategy), c.scenario.hill_slope_deg, c.scenario.hill_angle_deg, c.success_rate,
+                        c.median_time_s.value_or(-1.0), c.toppled_rate, c.assembly_rate);
+        }
+        return summary;
+    }();
+    return cells;
+}
+const CellSummary& cell(StrategyId s, std::size_t scenario) {
+    for (const CellSummary& c : matrix()) {
+        if (c.strategy == s && c.scenario == default_scenarios[scenario]) return c;
+    }
+    FAIL("no such cell");
+    return matrix().front();
+}
+constexpr std::size_t flat = 0, ten = 1, steep = 2, oblique = 3;
+}  // namespace
+
+TEST_CASE("findings: on flat ground every strategy succeeds in at least 95% of trials") {
+    for (StrategyId s : all_strategies) CHECK(cell(s, flat).success_rate >= 0.95);
+}
+
+TEST_CASE("findings: on flat ground basic is as fast as independent (within 10%): nobody assembles") {
+    const CellSummary& basic = cell(StrategyId::basic, flat);
+    const CellSummary& independent = cell(StrategyId::independent, flat);
+    REQUIRE(basic.median_time_s);
+    REQUIRE(independent.median_time_s);
+    CHECK(*basic.median_time_s <= 1.10 * *independent.median_time_s);
+    CHECK(basic.assembly_rate == 0.0);
+}
+
+TEST_CASE("findings: a lone s-bot crosses the 10 deg hill") {
+    CHECK(cell(StrategyId::independent, ten).success_rate >= 0.95);
+}
+
+TEST_CASE("findings: on the 30 deg hill independent execution fails (it topples)") {
+    CHECK(cell(StrategyId::independent, steep).success_rate <= 0.05);
+    CHECK(cell(StrategyId::independent, oblique).success_rate <= 0.05);
+}
+
+TEST_CASE("findings: on the 30 deg hill met straight on, basic and preemptive succeed in at least half the trials") {
+    CHECK(cell(StrategyId::basic, steep).success_rate >= 0.5);
+    CHECK(cell(StrategyId::preemptive, steep).success_rate >= 0.5);
+}
