@@ -6,12 +6,20 @@ if(NOT TARGET swarmbot::hal_socketcan)
 endif()
 set(SWARMBOT_UML_RUN "${PROJECT_SOURCE_DIR}/tools/uml/run-in-uml.sh")
 
-add_executable(hil_can hil_can.cpp)
+add_executable(hil_can hil_can.cpp hil_firmware.cpp)
 target_link_libraries(hil_can PRIVATE swarmbot_catch_main swarmbot::hal_socketcan)
 target_include_directories(hil_can PRIVATE ${PROJECT_SOURCE_DIR}/tests/socketcan)
 swarmbot_warnings(hil_can)
 set_target_properties(hil_can PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
 
-add_test(NAME hil_socketcan COMMAND ${SWARMBOT_UML_RUN} --vcan 2 --timeout 200 -- $<TARGET_FILE:hil_can>)
+if(TARGET sbot_firmware)
+  add_dependencies(hil_can sbot_firmware)
+  set(hil_env env SWARMBOT_FIRMWARE=$<TARGET_FILE:sbot_firmware>)
+  set(hil_filter "")
+else()
+  set(hil_env "")
+  set(hil_filter "~[firmware]")  # examples not built: no firmware to run
+endif()
+add_test(NAME hil_socketcan COMMAND ${SWARMBOT_UML_RUN} --vcan 2 --timeout 200 -- ${hil_env} $<TARGET_FILE:hil_can> ${hil_filter})
 # Natively the tests share the host's vcan0/vcan1: never run two at once.
 set_tests_properties(hil_socketcan PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK swarmbot_vcan)
