@@ -14,7 +14,8 @@ set_target_properties(hil_can PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BIN
 
 if(TARGET sbot_firmware)
   add_dependencies(hil_can sbot_firmware)
-  set(hil_env env SWARMBOT_FIRMWARE=$<TARGET_FILE:sbot_firmware>)
+  set(hil_env env SWARMBOT_FIRMWARE=$<TARGET_FILE:sbot_firmware>
+      SWARMBOT_CHECK_DBC=${PROJECT_SOURCE_DIR}/tests/socketcan/check_dbc.py SWARMBOT_DBC=${SWARMBOT_SBOT_DBC})
   set(hil_filter "")
 else()
   set(hil_env "")

@@ -2,14 +2,20 @@
 // plays the boards. When the boards fall silent (an emulator killed), the firmware commands
 // the safe stop within 3 ticks; when boards come back (a new emulator, ticks from 0 again) it
 // resumes; SIGTERM ends it cleanly after commanding the safe state.
-// The firmware's path comes from the environment: SWARMBOT_FIRMWARE.
+// HIL 2 (with this test playing the boards): `candump -L` records the whole run, and canmatrix
+// decodes every frame of the log with sbot.dbc (no unknown identifier, lengths and ranges
+// right), through tests/socketcan/check_dbc.py.
+// Paths come from the environment: SWARMBOT_FIRMWARE, SWARMBOT_CHECK_DBC, SWARMBOT_DBC.
 #include <catch2/catch.hpp>
 
 #include <csignal>
 #include <cstdlib>
 #include <ctime>
 #include <spawn.h>
+#include <fcntl.h>
+#include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "swarmbot/hal/socketcan/socketcan_hal.hpp"
 #include "test_data.hpp"
@@ -69,12 +75,30 @@ bool is_safe(const ActuatorCommands& c) {
 
 }  // namespace
 
-TEST_CASE("HIL 4: the firmware safe-stops within 3 ticks of silent boards, resumes, and exits cleanly", "[hil][firmware]") {
+TEST_CASE("HIL 4 and 2: the firmware safe-stops within 3 ticks of silent boards, resumes, exits cleanly, and its bus decodes with sbot.dbc", "[hil][firmware]") {
     const char* firmware = std::getenv("SWARMBOT_FIRMWARE");
     REQUIRE(firmware != nullptr);
+    const char* check_dbc = std::getenv("SWARMBOT_CHECK_DBC");
+    const char* dbc = std::getenv("SWARMBOT_DBC");
+    REQUIRE(check_dbc != nullptr);
+    REQUIRE(dbc != nullptr);
     CanSocket board;
     REQUIRE(board.open("vcan0").ok());
     CommandDecoder d;
+
+    // candump -L records the bus for the whole run.
+    char log_path[] = "/tmp/swarmbot-hil-candump-XXXXXX";
+    const int log_fd = mkstemp(log_path);
+    REQUIRE(log_fd >= 0);
+    close(log_fd);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log_path, O_WRONLY | O_TRUNC, 0644);
+    const char* dump_argv[] = {"candump", "-L", "vcan0", nullptr};
+    pid_t dump_pid = 0;
+    REQUIRE(posix_spawnp(&dump_pid, "candump", &fa, nullptr, const_cast<char* const*>(dump_argv), environ) == 0);
+    posix_spawn_file_actions_destroy(&fa);
+    usleep(300000);  // let candump bind before the traffic starts
 
     const char* argv[] = {firmware, "--can", "vcan0", "--strategy", "basic", "--seed", "3", "--robot", "0", "--lockstep",
                           "--lockstep-timeout-ms", "100", nullptr};
@@ -139,4 +163,14 @@ TEST_CASE("HIL 4: the firmware safe-stops within 3 ticks of silent boards, resum
     REQUIRE(waitpid(pid, &status, 0) == pid);
     CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 0);
+
+    // Every frame of the recorded run decodes with sbot.dbc.
+    usleep(100000);
+    REQUIRE(kill(dump_pid, SIGINT) == 0);
+    REQUIRE(waitpid(dump_pid, &status, 0) == dump_pid);
+    const std::string cmd = std::string("/usr/bin/python3 ") + check_dbc + " --dbc " + dbc + " --candump " + log_path;
+    INFO(cmd);
+    const int rc = std::system(cmd.c_str());
+    CHECK(rc == 0);
+    unlink(log_path);
 }
