@@ -1,0 +1,27 @@
+# hill_crossing: the main program. Its pieces (command line, JSON/CSV/SVG/HTML outputs,
+# progress bar) are a static library so that tests can call them without running trials.
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(hill_crossing_lib STATIC
+  atomic_file.cpp
+  cli.cpp
+  commands.cpp
+  csv.cpp
+  fsm_print.cpp
+  json_io.cpp
+  progress.cpp
+  replay_html.cpp
+  replay_template.cpp
+  run_config.cpp
+  summary_table.cpp
+  svg_report.cpp)
+target_include_directories(hill_crossing_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hill_crossing_lib PUBLIC swarmbot::experiment CLI11::CLI11 nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(hill_crossing_lib PUBLIC Threads::Threads)
+swarmbot_warnings(hill_crossing_lib)
+
+add_executable(hill_crossing main.cpp)
+target_link_libraries(hill_crossing PRIVATE hill_crossing_lib)
+swarmbot_warnings(hill_crossing)

@@ -1,0 +1,57 @@
+#pragma once
+// hill_crossing's command line: parsing and validation of every flag, with no trial run, so
+// that bad input is rejected (exit status 2, one line naming the flag and what it accepts)
+// before any work or any output file.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "run_config.hpp"
+
+namespace swarmbot::hill_crossing {
+
+enum class Mode { run, merge, print_fsm, help };
+enum class FsmFormat { dot, mermaid };
+
+// Output files of a run; each, when given, has been checked writable.
+struct OutputPaths {
+    std::optional<std::string> json, csv, svg, replay;
+};
+
+struct Cli {
+    Mode mode = Mode::run;
+    // Mode::run
+    RunConfig config;
+    std::size_t jobs = 1;
+    OutputPaths outputs;
+    // Mode::merge
+    std::vector<std::string> merge_inputs;
+    std::string merge_output;
+    // Mode::print_fsm
+    ex::StrategyId fsm_strategy = ex::StrategyId::basic;
+    FsmFormat fsm_format = FsmFormat::dot;
+    // Mode::help: the text to print on stdout.
+    std::string help;
+};
+
+struct CliError {
+    std::string message;  // one line, no trailing newline, e.g. "--trials: 'x' is not ...; expected ..."
+};
+
+// Either a parsed command line or the error to print (exit status 2).
+struct CliResult {
+    std::optional<Cli> cli;
+    CliError error;
+    bool ok() const { return cli.has_value(); }
+};
+
+// Parse the arguments after the program name. Checks output paths for writability (by
+// creating and removing a probe file next to each) but writes nothing else.
+CliResult parse_cli(const std::vector<std::string>& args);
+
+// Number of cores, at least 1 (the default of --jobs).
+std::size_t default_jobs();
+
+}  // namespace swarmbot::hill_crossing

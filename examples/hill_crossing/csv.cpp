@@ -1,0 +1,49 @@
+#include "csv.hpp"
+
+#include "json_io.hpp"
+
+namespace swarmbot::hill_crossing {
+
+namespace {
+
+// One CSV cell from a JSON value: null -> empty, strings quoted when they need it.
+std::string cell(const json& v) {
+    if (v.is_null()) return "";
+    if (v.is_string()) {
+        const std::string s = v.get<std::string>();
+        if (s.find_first_of(",\"\n") == std::string::npos) return s;
+        std::string q = "\"";
+        for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+        return q + "\"";
+    }
+    return v.dump();  // numbers round-trip exactly; booleans as true/false
+}
+
+}  // namespace
+
+std::string trials_csv(const std::vector<ex::TrialRecord>& records) {
+    // The columns, in the order of the JSON trial record.
+    static const char* const columns[] = {"strategy", "hill_slope_deg", "hill_angle_deg", "robots", "time_limit_s",
+                                          "noise", "seed", "success", "completion_time_s", "failure", "toppled",
+                                          "assembled", "swarmbot_size", "time_to_assemble_s", "ticks",
+                                          "trajectory_hash", "retreat_cycles"};
+    std::string out;
+    for (const char* c : columns) {
+        if (!out.empty()) out += ',';
+        out += c;
+    }
+    out += '\n';
+    for (const ex::TrialRecord& r : records) {
+        const json j = trial_to_json(r);
+        bool first = true;
+        for (const char* c : columns) {
+            if (!first) out += ',';
+            first = false;
+            out += cell(j.at(c));
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+}  // namespace swarmbot::hill_crossing

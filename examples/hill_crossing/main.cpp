@@ -1,0 +1,26 @@
+// hill_crossing: the study's comparison of the four strategies crossing a hill, on the mock.
+// A thin shell: the experiment's logic is swarmbot::experiment; this file only dispatches.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+    using namespace swarmbot::hill_crossing;
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    const CliResult parsed = parse_cli(args);
+    if (!parsed.ok()) {
+        std::fprintf(stderr, "hill_crossing: %s\n", parsed.error.message.c_str());
+        return exit_bad_input;
+    }
+    const Cli& cli = *parsed.cli;
+    switch (cli.mode) {
+        case Mode::help: std::fputs(cli.help.c_str(), stdout); return exit_ok;
+        case Mode::print_fsm: return print_fsm_command(cli);
+        case Mode::merge: return merge_command(cli);
+        case Mode::run: return run_command(cli);
+    }
+    return exit_failure;
+}

@@ -1,0 +1,182 @@
+// hill_crossing's outputs on synthetic trial records (no trial runs): JSON records and their
+// reading back, merge (order, duplicates, foreign configs), CSV, SVG and the summary table.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+#include "csv.hpp"
+#include "json_io.hpp"
+#include "summary_table.hpp"
+#include "svg_report.hpp"
+
+using namespace swarmbot::hill_crossing;
+namespace ex = swarmbot::experiment;
+
+namespace {
+
+RunConfig small_config() {
+    RunConfig c;
+    c.strategies = {ex::StrategyId::independent, ex::StrategyId::coordination};
+    c.scenarios = {ex::default_scenarios[0], ex::default_scenarios[3]};
+    c.trials_per_cell = 3;
+    c.seed = 10;
+    return c;
+}
+
+// Made-up outcomes that exercise every field: successes, a topple, a timeout.
+std::vector<ex::TrialRecord> fake_records(const std::vector<ex::TrialSpec>& specs) {
+    std::vector<ex::TrialRecord> out;
+    for (const ex::TrialSpec& s : specs) {
+        ex::TrialRecord r;
+        r.strategy = s.strategy;
+        r.scenario = s.scenario;
+        r.seed = s.seed;
+        const std::uint64_t k = s.seed % 3;
+        r.ticks = 100 + s.seed;
+        r.trajectory_hash = 0xfedcba9876543210ull ^ s.seed;
+        if (k == 0) {
+            r.success = true;
+            r.completion_time_s = 0.1 * static_cast<double>(r.ticks);
+            r.assembled = s.strategy == ex::StrategyId::coordination;
+            r.swarmbot_size = r.assembled ? 3 : 1;
+            if (r.assembled) r.time_to_assemble_s = 4.2;
+            r.retreat_cycles = r.assembled ? 2 : 0;
+        } else if (k == 1) {
+            r.failure = ex::Failure::toppled;
+            r.toppled = 1;
+        } else {
+            r.failure = ex::Failure::timeout;
+        }
+        out.push_back(r);
+    }
+    return out;
+}
+
+json doc_of(RunConfig c, const std::vector<ex::TrialRecord>& all_records, std::size_t k, std::size_t n) {
+    c.shard_k = k;
+    c.shard_n = n;
+    std::vector<ex::TrialRecord> part;
+    for (std::size_t i = k - 1; i < all_records.size(); i += n) part.push_back(all_records[i]);
+    return run_document(c, part);
+}
+
+}  // namespace
+
+TEST_CASE("a JSON trial record has the documented fields and reads back to the same record") {
+    const RunConfig c = small_config();
+    for (const ex::TrialRecord& r : fake_records(c.all_trials())) {
+        const json j = trial_to_json(r);
+        for (const char* field : {"strategy", "hill_slope_deg", "hill_angle_deg", "robots", "seed", "success",
+                                  "completion_time_s", "failure", "toppled", "assembled", "swarmbot_size",
+                                  "time_to_assemble_s", "ticks", "trajectory_hash"})
+            CHECK(j.contains(field));
+        if (r.success) {
+            CHECK(j["failure"].is_null());
+            CHECK(j["completion_time_s"].is_number());
+        } else {
+            CHECK(j["completion_time_s"].is_null());
+            CHECK(j["failure"] == (r.failure == ex::Failure::toppled ? "toppled" : "timeout"));
+        }
+        ex::TrialRecord back;
+        REQUIRE_FALSE(trial_from_json(json::parse(j.dump()), back).has_value());
+        CHECK(trial_to_json(back) == j);
+        CHECK(back.trajectory_hash == r.trajectory_hash);
+    }
+}
+
+TEST_CASE("merge of shards equals the unsharded document whatever the order of the files") {
+    const RunConfig c = small_config();
+    const auto records = fake_records(c.all_trials());
+    const json whole = run_document(c, records);
+    const MergeResult m =
+        merge_documents({{"s3", doc_of(c, records, 3, 3)}, {"s1", doc_of(c, records, 1, 3)}, {"s2", doc_of(c, records, 2, 3)}});
+    INFO(m.error);
+    REQUIRE(m.document);
+    CHECK(*m.document == whole);
+    CHECK(m.trials_present == records.size());
+    CHECK(m.trials_expected == records.size());
+}
+
+TEST_CASE("merge rejects a trial given twice and files of another run and trials foreign to the config") {
+    const RunConfig c = small_config();
+    const auto records = fake_records(c.all_trials());
+    const json s1 = doc_of(c, records, 1, 2);
+    const json s2 = doc_of(c, records, 2, 2);
+
+    const MergeResult twice = merge_documents({{"a.json", s1}, {"b.json", s1}});
+    CHECK_FALSE(twice.document);
+    CHECK(twice.error.find("appears in both 'a.json' and 'b.json'") != std::string::npos);
+
+    RunConfig other = c;
+    other.seed = 11;
+    const MergeResult foreign = merge_documents({{"a.json", s1}, {"c.json", doc_of(other, fake_records(other.all_trials()), 2, 2)}});
+    CHECK_FALSE(foreign.document);
+    CHECK(foreign.error.find("c.json") != std::string::npos);
+
+    json tampered = s2;
+    tampered["trials"][0]["seed"] = 999;
+    const MergeResult stray = merge_documents({{"a.json", s1}, {"t.json", tampered}});
+    CHECK_FALSE(stray.document);
+    CHECK(stray.error.find("not in its config") != std::string::npos);
+
+    const MergeResult not_ours = merge_documents({{"x.json", json{{"hello", 1}}}});
+    CHECK_FALSE(not_ours.document);
+
+    // A missing shard is not an error, but is counted.
+    const MergeResult partial = merge_documents({{"a.json", s1}});
+    REQUIRE(partial.document);
+    CHECK(partial.trials_present == s1["trials"].size());
+    CHECK(partial.trials_expected == records.size());
+}
+
+TEST_CASE("CSV: a header and one row per trial with the JSON record's fields") {
+    const RunConfig c = small_config();
+    const auto records = fake_records(c.all_trials());
+    const std::string csv = trials_csv(records);
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    CHECK(line.rfind("strategy,hill_slope_deg,hill_angle_deg,robots,", 0) == 0);
+    const auto columns = std::count(line.begin(), line.end(), ',');
+    std::size_t rows = 0;
+    while (std::getline(in, line)) {
+        ++rows;
+        CHECK(std::count(line.begin(), line.end(), ',') == columns);
+    }
+    CHECK(rows == records.size());
+    CHECK(csv.find(",toppled,") != std::string::npos);
+    CHECK(csv.find(",timeout,") != std::string::npos);
+}
+
+TEST_CASE("SVG has titles and axis labels and a legend and bars and box plots") {
+    const RunConfig c = small_config();
+    const auto records = fake_records(c.all_trials());
+    const std::string svg = svg_report(c, records);
+    CHECK(svg.rfind("<?xml", 0) == 0);
+    CHECK(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
+    CHECK(svg.find("</svg>") != std::string::npos);
+    for (const char* text : {"Success rate per strategy and scenario", "Completion time of successful trials",
+                             "completion time (s)", "success rate", "scenario", "independent", "coordination", "flat",
+                             "30 deg hill at 60 deg"})
+        CHECK(svg.find(text) != std::string::npos);
+    std::size_t opens = 0, closes = 0;
+    for (std::size_t p = svg.find("<text"); p != std::string::npos; p = svg.find("<text", p + 1)) ++opens;
+    for (std::size_t p = svg.find("</text>"); p != std::string::npos; p = svg.find("</text>", p + 1)) ++closes;
+    CHECK(opens == closes);
+}
+
+TEST_CASE("the summary table has a row per cell with success rate and median and IQR and toppled and assembly rates") {
+    const RunConfig c = small_config();
+    const auto records = fake_records(c.all_trials());
+    const std::string t = summary_table(ex::summarise(records));
+    std::istringstream in(t);
+    std::string head;
+    std::getline(in, head);
+    for (const char* col : {"strategy", "scenario", "success", "median [IQR] time (s)", "toppled", "assembled"})
+        CHECK(head.find(col) != std::string::npos);
+    CHECK(std::count(t.begin(), t.end(), '\n') == 2 + 4);
+    // Seeds 10, 11, 12: one success (seed 12, 11.2 s), one topple, one timeout in every cell.
+    CHECK(t.find("33%") != std::string::npos);
+    CHECK(t.find("11.2 [11.2, 11.2]") != std::string::npos);
+}

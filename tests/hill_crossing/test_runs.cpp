@@ -1,0 +1,110 @@
+// hill_crossing runs (few, short trials): results do not depend on --jobs, merged shards equal
+// the unsharded run, and the output files agree with each other.
+#include <catch2/catch.hpp>
+
+#include "json_io.hpp"
+#include "process.hpp"
+
+using namespace swarmbot::hill_crossing;
+
+namespace {
+
+const std::string exe = HILL_CROSSING_EXE;
+// All four strategies x the four default scenarios x 2 trials, 40 s of simulated time each.
+const std::vector<std::string> small = {"--trials", "2", "--time-limit", "40", "--seed", "7"};
+
+std::vector<std::string> plus(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+json run_json(const std::vector<std::string>& args, const std::string& file) {
+    const hc_test::Run r = hc_test::run(exe, plus(args, {"--json", file}));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());  // stderr is not a terminal: no progress bar
+    return json::parse(hc_test::read_text(file));
+}
+
+}  // namespace
+
+TEST_CASE("jobs 1 and jobs 2 give identical JSON trial records and summary") {
+    hc_test::ScratchDir d;
+    const json one = run_json(plus(small, {"--jobs", "1"}), d.file("one.json"));
+    const json two = run_json(plus(small, {"--jobs", "2"}), d.file("two.json"));
+    REQUIRE(one["trials"].size() == 32);
+    CHECK(one["trials"] == two["trials"]);
+    CHECK(one["summary"] == two["summary"]);
+    CHECK(one["config"] == two["config"]);
+    // Trial i of every cell uses seed S + i.
+    for (const json& t : one["trials"]) CHECK((t["seed"] == 7 || t["seed"] == 8));
+}
+
+TEST_CASE("merged shards equal the unsharded run and merge rejects duplicated trials and other runs") {
+    hc_test::ScratchDir d;
+    const json whole = run_json(small, d.file("whole.json"));
+    std::vector<std::string> shards;
+    for (int k = 1; k <= 3; ++k) {
+        const std::string f = d.file("shard" + std::to_string(k) + ".json");
+        const json s = run_json(plus(small, {"--shard", std::to_string(k) + "/3", "--jobs", "1"}), f);
+        CHECK(s["config"]["shard"]["k"] == k);
+        shards.push_back(f);
+    }
+    // Files in any order.
+    const hc_test::Run m = hc_test::run(exe, {"merge", shards[2], shards[0], shards[1], "--json", d.file("merged.json")});
+    INFO("merge stderr: " << m.err);
+    REQUIRE(m.status == 0);
+    CHECK(m.err.empty());
+    CHECK(m.out.find("median [IQR]") != std::string::npos);
+    const json merged = json::parse(hc_test::read_text(d.file("merged.json")));
+    CHECK(merged["trials"] == whole["trials"]);
+    CHECK(merged["summary"] == whole["summary"]);
+    CHECK(merged["config"] == whole["config"]);
+
+    const hc_test::Run dup = hc_test::run(exe, {"merge", shards[0], shards[1], shards[0], "--json", d.file("dup.json")});
+    CHECK(dup.status == 2);
+    CHECK(hc_test::count_lines(dup.err) == 1);
+    CHECK(dup.err.find("appears in both") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(d.file("dup.json")));
+
+    const json other = run_json({"--trials", "2", "--time-limit", "40", "--seed", "8", "--shard", "2/3"}, d.file("other.json"));
+    (void)other;
+    const hc_test::Run foreign = hc_test::run(exe, {"merge", shards[0], d.file("other.json"), "--json", d.file("f.json")});
+    CHECK(foreign.status == 2);
+    CHECK(foreign.err.find("different run") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(d.file("f.json")));
+}
+
+TEST_CASE("json and csv and svg outputs of one run agree and the summary table is on stdout") {
+    hc_test::ScratchDir d;
+    const hc_test::Run r =
+        hc_test::run(exe, {"--strategy", "independent", "--hill-slope", "10", "--trials", "3", "--time-limit", "60",
+                           "--json", d.file("r.json"), "--csv", d.file("r.csv"), "--svg", d.file("r.svg")});
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.out.find("independent  10 deg hill") != std::string::npos);
+    const json j = json::parse(hc_test::read_text(d.file("r.json")));
+    REQUIRE(j["trials"].size() == 3);
+    REQUIRE(j["summary"].size() == 1);
+    CHECK(j["summary"][0]["trials"] == 3);
+    const std::string csv = hc_test::read_text(d.file("r.csv"));
+    CHECK(hc_test::count_lines(csv) == 4);
+    for (const json& t : j["trials"]) {
+        CHECK(csv.find(t["trajectory_hash"].get<std::string>()) != std::string::npos);
+        CHECK(t["ticks"].get<int>() <= 600);
+        CHECK(t["success"] == t["failure"].is_null());
+    }
+    const std::string svg = hc_test::read_text(d.file("r.svg"));
+    CHECK(svg.find("</svg>") != std::string::npos);
+    // Well-formed XML, if Debian's Python is there to say so.
+    if (std::filesystem::exists("/usr/bin/python3")) {
+        const hc_test::Run x = hc_test::run("/usr/bin/python3", {"-c", "import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])",
+                                                                 d.file("r.svg")});
+        INFO(x.err);
+        CHECK(x.status == 0);
+    }
+    // Only the three outputs: no temporary or probe file left.
+    auto entries = d.entries();
+    std::sort(entries.begin(), entries.end());
+    CHECK(entries == std::vector<std::string>{"r.csv", "r.json", "r.svg"});
+}
