@@ -60,6 +60,7 @@ TEST_CASE("invalid sizes, angles, NaN and out-of-range values are rejected by na
     CHECK(with([](WorldParams& p) { p.start_zone.width = -1.0; }) == "start_zone.width");
     CHECK(with([](WorldParams& p) { p.start_zone.centre.x = 0.1; }) == "start_zone");
     CHECK(with([](WorldParams& p) { p.sbot.radius = 0.0; }) == "sbot.radius");
+    CHECK(with([](WorldParams& p) { p.sbot.radius = 1e-6; }) == "sbot.radius");
     CHECK(with([](WorldParams& p) { p.sbot.max_track_speed = not_a_number; }) == "sbot.max_track_speed");
     CHECK(with([](WorldParams& p) { p.sbot.com_height = -0.2; }) == "sbot.com_height");
     CHECK(with([](WorldParams& p) { p.sbot.track_separation = 0.5; }) == "sbot.track_separation");

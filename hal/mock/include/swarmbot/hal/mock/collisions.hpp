@@ -55,23 +55,19 @@ inline Vec2 translate_within_walls(WorldState& w, std::size_t b, Vec2 d) {
     return d + back;
 }
 
-// Grid entries hold positions from the start of this pass; pushes within one pass move robots
-// by millimetres, so a stale distance beyond 2 radius + this margin cannot be an overlap.
-inline constexpr double collision_candidate_margin = 0.03;  // m
-
 // One pass over robot pairs (in cell order, for cache locality). Returns the largest
 // penetration found (m).
 inline double separate_pairs(WorldState& w) {
     const double r2 = 2.0 * w.radius();
     const double r2sq = r2 * r2;
-    const double cand = r2 + collision_candidate_margin, cand_sq = cand * cand;
+    const double cand = w.contact_range(), cand_sq = cand * cand;  // stale-entry reject distance
     double worst = 0.0;
-    const GridEntry* entries = w.grid.entries().data();
-    for (std::size_t k = 0; k < w.grid.size(); ++k) {
+    const GridEntry* entries = w.contact_grid.entries().data();
+    for (std::size_t k = 0; k < w.contact_grid.size(); ++k) {
         const GridEntry& ei = entries[k];
         const std::size_t i = ei.index;
         const std::uint32_t bi = ei.body;
-        w.grid.for_each_near(ei.position, [&](const GridEntry& ej) {
+        w.contact_grid.for_each_near(ei.position, [&](const GridEntry& ej) {
             const std::size_t j = ej.index;
             if (j <= i || ej.body == bi) return;
             if ((ej.position - ei.position).norm2() >= cand_sq) return;
@@ -111,11 +107,12 @@ inline void keep_inside_walls(WorldState& w) {
     }
 }
 
+// Needs a current contact_grid.
 inline void resolve_collisions(WorldState& w) {
     for (int it = 0; it < w.params.sim.collision_iterations; ++it) {
         // In a pile-up robots can be pushed further than the candidate margin over several
         // passes: refresh the grid entries before every pass after the first.
-        if (it > 0) w.rebuild_grid();
+        if (it > 0) w.rebuild_contact_grid();
         const double worst = separate_pairs(w);
         keep_inside_walls(w);
         if (worst <= w.params.sim.collision_tolerance) break;

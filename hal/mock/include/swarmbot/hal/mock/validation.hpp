@@ -54,6 +54,8 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
     // s-bot model (checked before the zones, which depend on the robot's size).
     const SbotParams& s = p.sbot;
     if (!positive(s.radius)) return WorldError{"sbot.radius", positive_finite};
+    if (s.radius < 0.01 || s.radius > 1.0)
+        return WorldError{"sbot.radius", "must be in [0.01, 1] m (it sizes the collision grid)"};
     if (!positive(s.max_track_speed)) return WorldError{"sbot.max_track_speed", positive_finite};
     if (!positive(s.track_separation)) return WorldError{"sbot.track_separation", positive_finite};
     if (s.track_separation > 2.0 * s.radius)

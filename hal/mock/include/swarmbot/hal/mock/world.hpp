@@ -86,7 +86,7 @@ public:
         const double h = control_period / static_cast<double>(w.params.sim.substeps);
         for (int k = 0; k < w.params.sim.substeps; ++k) {
             move_bodies(w, h);
-            w.rebuild_grid();
+            w.rebuild_contact_grid();
             resolve_collisions(w);
         }
         w.refresh_directions();
@@ -330,6 +330,7 @@ inline WorldResult World::create(const WorldParams& params) {
 
     rebuild_bodies(w);
     w.grid.configure(params.arena_length, params.arena_width, w.interaction_range(), n);
+    w.contact_grid.configure(params.arena_length, params.arena_width, w.contact_range(), n);
     w.grid_dirty = true;
     w.ensure_grid();
 

@@ -57,7 +57,8 @@ struct WorldState {
     std::vector<std::uint32_t> body_members;
     std::vector<std::uint32_t> scratch;  // union-find parents / counters
 
-    SpatialGrid grid{};
+    SpatialGrid grid{};          // sensors and grippers: cells of interaction_range()
+    SpatialGrid contact_grid{};  // collisions: cells of contact_range(), ~10x fewer candidates
     bool grid_dirty = true;  // robots were moved outside step() (test hooks)
     std::uint64_t tick = 0;
     Random rng{};  // world events (placement, gripper failures)
@@ -90,6 +91,17 @@ struct WorldState {
         double prox = 2.0 * params.sbot.radius + static_cast<double>(proximity_range);
         double cam = params.sbot.camera_range + params.sbot.radius;
         return (prox > cam ? prox : cam) + 0.02;  // margin: bodies move a little within a step
+    }
+
+    // Grid entries for the collision passes keep positions from the start of a pass; pushes
+    // within one pass move robots by millimetres, so this margin over 2 radius is ample.
+    static constexpr double contact_margin = 0.03;  // m
+    double contact_range() const { return 2.0 * params.sbot.radius + contact_margin; }
+
+    void rebuild_contact_grid() {
+        contact_grid.rebuild(robots.size(), [this](std::size_t i) {
+            return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
+        });
     }
 
     void rebuild_grid() {
