@@ -49,12 +49,16 @@ if(TARGET swarmbot_hal_mock)
   add_subdirectory(experiment)
 endif()
 
+# Before the examples: some of them register their own benchmark tests.
+if(SWARMBOT_BUILD_TESTS)
+  enable_testing()
+endif()
+
 if(SWARMBOT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
 if(SWARMBOT_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
