@@ -31,6 +31,8 @@ struct ControlContext {
     std::uint64_t tick;  // control ticks since the controller started
 
     float time() const { return static_cast<float>(tick) * params.control_period; }
+    // Seconds since the tick `since` (e.g. when a state was entered).
+    float seconds_since(std::uint64_t since) const { return static_cast<float>(tick - since) * params.control_period; }
 };
 
 }  // namespace swarmbot

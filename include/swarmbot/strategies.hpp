@@ -73,6 +73,13 @@ struct CoordinationAfterWait {
     }
 };
 
+// A strategy built on Figure 2: its own starting state, and what follows Wait.
+template <class Self, template <class> class Start, template <class> class AfterWait>
+struct SelfAssemblyStrategy : AfterWait<Self> {
+    using nodes = hsm::concat_t<self_assembly_nodes<Self>, typename AfterWait<Self>::nodes, hsm::type_list<hsm::leaf<SafeStop>>>;
+    using start = Start<Self>;
+};
+
 template <class X>
 using strategy_machine = hsm::Machine<ControlContext, typename detail::tree_of<typename X::nodes>::type,
                                       typename X::start, SafeStop, hsm::history>;
@@ -87,28 +94,19 @@ struct Independent {
     using start = IndependentPhototaxis<Independent>;
 };
 
-struct Basic : ConnectedPhototaxisAfterWait<Basic> {
+struct Basic : SelfAssemblyStrategy<Basic, IndependentPhototaxis, ConnectedPhototaxisAfterWait> {
     static constexpr const char* name = "basic";
     static constexpr const char* title = "basic self-assembly response";
-    using nodes = hsm::concat_t<self_assembly_nodes<Basic>, ConnectedPhototaxisAfterWait<Basic>::nodes,
-                                hsm::type_list<hsm::leaf<SafeStop>>>;
-    using start = IndependentPhototaxis<Basic>;
 };
 
-struct Preemptive : ConnectedPhototaxisAfterWait<Preemptive> {
+struct Preemptive : SelfAssemblyStrategy<Preemptive, Aggregate, ConnectedPhototaxisAfterWait> {
     static constexpr const char* name = "preemptive";
     static constexpr const char* title = "preemptive self-assembly";
-    using nodes = hsm::concat_t<self_assembly_nodes<Preemptive>, ConnectedPhototaxisAfterWait<Preemptive>::nodes,
-                                hsm::type_list<hsm::leaf<SafeStop>>>;
-    using start = Aggregate<Preemptive>;
 };
 
-struct Coordination : CoordinationAfterWait<Coordination> {
+struct Coordination : SelfAssemblyStrategy<Coordination, IndependentPhototaxis, CoordinationAfterWait> {
     static constexpr const char* name = "coordination";
     static constexpr const char* title = "connected coordination";
-    using nodes = hsm::concat_t<self_assembly_nodes<Coordination>, CoordinationAfterWait<Coordination>::nodes,
-                                hsm::type_list<hsm::leaf<SafeStop>>>;
-    using start = IndependentPhototaxis<Coordination>;
 };
 
 }  // namespace strategies

@@ -103,7 +103,7 @@ struct LeadAntiPhototaxis {
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
         behaviours::set_leds(c.command, Colour::green);
-        if (static_cast<float>(c.tick - entered_at) * prm.control_period >= prm.lead_retreat_duration) {
+        if (c.seconds_since(entered_at) >= prm.lead_retreat_duration) {
             ctl.template transit<LeadRotate<X>>();
             return;
         }

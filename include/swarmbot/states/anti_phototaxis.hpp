@@ -31,7 +31,7 @@ struct AntiPhototaxis {
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
         behaviours::set_leds(c.command, Colour::green);
-        if (static_cast<float>(c.tick - entered_at) * prm.control_period >= prm.anti_phototaxis_duration) {
+        if (c.seconds_since(entered_at) >= prm.anti_phototaxis_duration) {
             ctl.template transit<Aggregate<X>>();
             return;
         }

@@ -37,7 +37,7 @@ struct AssemblySeed {
         behaviours::set_leds(c.command, Colour::red);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
-        const float elapsed = static_cast<float>(c.tick - entered_at) * prm.control_period;
+        const float elapsed = c.seconds_since(entered_at);
         if (c.percepts.red.seen && elapsed < prm.competing_seed_window) ctl.template transit<Aggregate<X>>();
         if (!ctl.transition_requested() && elapsed >= prm.seed_timeout) {
             c.memory.seeded = true;
