@@ -32,7 +32,7 @@ struct Accepts {
 constexpr Accepts accepted[] = {
     {"--strategy", "one of independent, basic, preemptive, coordination, all"},
     {"--hill-slope", "a number of degrees in [0, 60)"},
-    {"--hill-angle", "a number of degrees in [-360, 360]"},
+    {"--hill-angle", "a number of degrees in [-360, 360], the ridge not within 5 deg of parallel to the start->light axis"},
     {"--robots", "an integer in [1, 1000]"},
     {"--trials", "an integer in [1, 1000000]"},
     {"--seed", "an integer in [0, 18446744073709551615]"},
@@ -52,7 +52,6 @@ constexpr std::size_t max_trials = 1000000;
 constexpr std::size_t max_jobs = 1024;
 constexpr std::size_t max_shards = 1000000;
 constexpr double max_time_limit_s = 86400.0;
-constexpr double max_abs_angle_deg = 360.0;
 
 const char* accepts(std::string_view flag) {
     for (const Accepts& a : accepted)
@@ -323,7 +322,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
     }
     if (o_angle->count() > 0) {
         auto x = parse_number(v.hill_angle);
-        if (!x || std::abs(*x) > max_abs_angle_deg) return bad_value("--hill-angle", v.hill_angle);
+        if (!x || !ex::hill_angle_accepted(*x)) return bad_value("--hill-angle", v.hill_angle);
         one.hill_angle_deg = *x;
     }
     if (o_robots->count() > 0) {

@@ -172,6 +172,8 @@ TEST_CASE("every bad input exits 2 with one line naming the flag and what it acc
         {{"--hill-angle", "NaN"}, "--hill-angle"},
         {{"--hill-angle", "400"}, "--hill-angle"},
         {{"--hill-angle", "-infinity"}, "--hill-angle"},
+        {{"--hill-angle", "90"}, "--hill-angle"},    // ridge parallel to the axis: never crossed
+        {{"--hill-angle", "-266"}, "--hill-angle"},  // a ridge 4 deg off parallel
         {{"--robots", "0"}, "--robots"},
         {{"--robots", "1001"}, "--robots"},
         {{"--robots", "2.5"}, "--robots"},
@@ -244,6 +246,8 @@ TEST_CASE("an accepted value is not rejected: the range bounds themselves parse"
              {"--hill-slope", "59.999"},
              {"--hill-angle", "-360"},
              {"--hill-angle", "360"},
+             {"--hill-angle", "85"},
+             {"--hill-angle", "-95"},
              {"--robots", "1"},
              {"--robots", "15"},
              {"--trials", "1000000"},

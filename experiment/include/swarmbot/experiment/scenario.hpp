@@ -2,6 +2,7 @@
 // What one hill-crossing trial is: a strategy, a scenario (hill slope and orientation, number
 // of s-bots, time limit, sensor noise) and a seed; and the world it runs in.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -58,6 +59,60 @@ struct TrialSpec {
     std::uint64_t seed = 1;
 };
 
+// Along-axis layout of a trial's arena. The mock's ridge runs across the whole arena, so on an
+// oblique hill it comes closer to the start zone (and the target zone) the larger the angle:
+// at the default 1.2 m a 30 deg ridge at angle 60 already reaches the corner of the start zone
+// and at angle 80 it runs through it, so s-bots would start on the slope. The layout therefore
+// keeps, measured along the ridge normal, at least `slope_clearance` of flat ground between the
+// hill's slopes and both zones, moving the hill and the light further out (and the arena longer)
+// only when the default layout does not give that. Flat ground and hills met at small angles
+// keep the default 3 m arena.
+inline constexpr double slope_clearance = 0.1;        // m, modelling choice
+inline constexpr double max_hill_angle_deg = 85.0;    // |cos| of the angle must stay >= cos 85 deg
+
+// Fold an angle onto [0, 90]: a ridge at angle a is the same as at a + 180 and the mirror of -a.
+inline double folded_hill_angle_deg(double angle_deg) {
+    const double a = std::fmod(std::abs(angle_deg), 180.0);
+    return a > 90.0 ? 180.0 - a : a;
+}
+
+// An angle the layout can honour: finite, |angle| <= 360, and the ridge not within
+// 90 - max_hill_angle_deg of parallel to the start->light axis (such a ridge is never crossed).
+inline bool hill_angle_accepted(double angle_deg) {
+    return std::isfinite(angle_deg) && std::abs(angle_deg) <= 360.0 &&
+           folded_hill_angle_deg(angle_deg) <= max_hill_angle_deg;
+}
+
+struct ArenaLayout {
+    double hill_position = 0.0;  // hill centre from the start zone centre along the axis
+    double light_x = 0.0;
+    double arena_length = 0.0;
+};
+
+inline ArenaLayout arena_layout(const mock::WorldParams& defaults, double slope_deg, double angle_deg) {
+    const double start_x = defaults.start_zone.centre.x;
+    const double light_gap = defaults.arena_length - defaults.light.x;  // light to the far wall
+    ArenaLayout lay{defaults.hill.position, defaults.light.x, defaults.arena_length};
+    if (slope_deg <= 0.0) return lay;
+    constexpr double deg = 3.14159265358979323846 / 180.0;
+    const double a = folded_hill_angle_deg(angle_deg) * deg;
+    const double c = std::cos(a), s = std::sin(a);
+    const mock::HillParams& h = defaults.hill;
+    const double half_hill = 0.5 * h.plateau_width + h.height / std::tan(slope_deg * deg);
+    // Extent of the start zone (and of a robot at its edge) along the ridge normal.
+    const double start_half = 0.5 * defaults.start_zone.length * c + 0.5 * defaults.start_zone.width * s +
+                              defaults.sbot.radius;
+    const double near = (half_hill + start_half + slope_clearance) / c;
+    const double far = (half_hill + defaults.target_zone_radius + slope_clearance) / c;
+    const double default_hill_to_light = defaults.light.x - start_x - defaults.hill.position;
+    if (near <= defaults.hill.position && far <= default_hill_to_light) return lay;  // exactly the default
+    lay.hill_position = std::max(defaults.hill.position, near);
+    const double hill_to_light = std::max(default_hill_to_light, far);
+    lay.light_x = start_x + lay.hill_position + hill_to_light;
+    lay.arena_length = lay.light_x + light_gap;
+    return lay;
+}
+
 // The mock world of a trial. The world seed is the trial seed; each controller's seed is
 // swarmbot::controller_seed(trial seed, robot index).
 inline mock::WorldParams world_params(const Scenario& sc, std::uint64_t seed) {
@@ -66,6 +121,10 @@ inline mock::WorldParams world_params(const Scenario& sc, std::uint64_t seed) {
     w.seed = seed;
     w.hill.slope_deg = sc.hill_slope_deg;
     w.hill.angle_deg = sc.hill_angle_deg;
+    const ArenaLayout lay = arena_layout(w, sc.hill_slope_deg, sc.hill_angle_deg);
+    w.hill.position = lay.hill_position;
+    w.light.x = lay.light_x;
+    w.arena_length = lay.arena_length;
     w.faults.camera_miss_probability = 0.1 * sc.noise;
     w.faults.accelerometer_noise_deg = 2.0 * sc.noise;
     w.faults.proximity_noise = 0.05 * sc.noise;
