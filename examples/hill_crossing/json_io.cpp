@@ -13,100 +13,19 @@ namespace {
 
 json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
-json scenario_fields(const ex::Scenario& sc) {
-    return json{{"hill_slope_deg", sc.hill_slope_deg},
-                {"hill_angle_deg", sc.hill_angle_deg},
-                {"robots", sc.robots},
-                {"time_limit_s", sc.time_limit_s},
-                {"noise", sc.noise}};
-}
-
-ex::Scenario scenario_from(const json& j) {
-    ex::Scenario sc;
-    sc.hill_slope_deg = j.at("hill_slope_deg").get<double>();
-    sc.hill_angle_deg = j.at("hill_angle_deg").get<double>();
-    sc.robots = j.at("robots").get<std::size_t>();
-    sc.time_limit_s = j.at("time_limit_s").get<double>();
-    sc.noise = j.at("noise").get<double>();
-    return sc;
-}
-
-std::optional<double> optional_from(const json& j, const char* key) {
-    const json& v = j.at(key);
-    if (v.is_null()) return std::nullopt;
-    return v.get<double>();
-}
-
-ex::StrategyId strategy_from(const json& j) {
-    auto s = ex::parse_strategy(j.get<std::string>());
-    if (!s) throw std::invalid_argument("unknown strategy '" + j.get<std::string>() + "'");
-    return *s;
-}
+json scenario_fields(const ex::Scenario& sc) { return ex::scenario_to_json(sc); }
+ex::Scenario scenario_from(const json& j) { return ex::scenario_from_json(j); }
+ex::StrategyId strategy_from(const json& j) { return ex::strategy_from_json(j); }
 
 }  // namespace
 
-std::string hash_hex(std::uint64_t h) {
-    char buf[24];
-    std::snprintf(buf, sizeof buf, "0x%016" PRIx64, h);
-    return buf;
-}
+std::string hash_hex(std::uint64_t h) { return ex::hash_hex(h); }
 
-json trial_to_json(const ex::TrialRecord& r) {
-    json j = {{"strategy", ex::strategy_name(r.strategy)}};
-    j.update(scenario_fields(r.scenario));
-    j["seed"] = r.seed;
-    j["success"] = r.success;
-    j["completion_time_s"] = optional_number(r.completion_time_s);
-    j["failure"] = r.failure == ex::Failure::none ? json(nullptr) : json(ex::failure_name(r.failure));
-    j["toppled"] = r.toppled;
-    j["assembled"] = r.assembled;
-    j["swarmbot_size"] = r.swarmbot_size;
-    j["time_to_assemble_s"] = optional_number(r.time_to_assemble_s);
-    j["ticks"] = r.ticks;
-    j["trajectory_hash"] = hash_hex(r.trajectory_hash);
-    j["retreat_cycles"] = r.retreat_cycles;
-    if (r.error != nullptr) j["error"] = r.error;
-    return j;
-}
+// The record's fields are the experiment's (swarmbot/experiment/json_record.hpp), shared with
+// sbot_board_emulator.
+json trial_to_json(const ex::TrialRecord& r) { return ex::trial_record_to_json(r); }
 
-std::optional<std::string> trial_from_json(const json& j, ex::TrialRecord& out) {
-    try {
-        ex::TrialRecord r;
-        r.strategy = strategy_from(j.at("strategy"));
-        r.scenario = scenario_from(j);
-        r.seed = j.at("seed").get<std::uint64_t>();
-        r.success = j.at("success").get<bool>();
-        r.completion_time_s = optional_from(j, "completion_time_s");
-        const json& f = j.at("failure");
-        r.failure = ex::Failure::none;
-        if (!f.is_null()) {
-            const std::string name = f.get<std::string>();
-            bool known = false;
-            for (ex::Failure x : {ex::Failure::toppled, ex::Failure::timeout, ex::Failure::invalid}) {
-                if (name == ex::failure_name(x)) {
-                    r.failure = x;
-                    known = true;
-                }
-            }
-            if (!known) return "unknown failure '" + name + "'";
-        }
-        if (r.success != (r.failure == ex::Failure::none) || r.success != r.completion_time_s.has_value())
-            return "inconsistent success, failure and completion_time_s";
-        r.toppled = j.at("toppled").get<std::size_t>();
-        r.assembled = j.at("assembled").get<bool>();
-        r.swarmbot_size = j.at("swarmbot_size").get<std::size_t>();
-        r.time_to_assemble_s = optional_from(j, "time_to_assemble_s");
-        r.ticks = j.at("ticks").get<std::uint64_t>();
-        const std::string h = j.at("trajectory_hash").get<std::string>();
-        if (h.size() != 18 || h.compare(0, 2, "0x") != 0) return "trajectory_hash is not 0x and 16 hex digits";
-        r.trajectory_hash = std::stoull(h.substr(2), nullptr, 16);
-        r.retreat_cycles = j.at("retreat_cycles").get<int>();
-        out = r;
-        return std::nullopt;
-    } catch (const std::exception& e) {
-        return std::string("bad trial record: ") + e.what();
-    }
-}
+std::optional<std::string> trial_from_json(const json& j, ex::TrialRecord& out) { return ex::trial_record_from_json(j, out); }
 
 json config_to_json(const RunConfig& c) {
     json strategies = json::array();

@@ -11,11 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include "run_config.hpp"
+#include "swarmbot/experiment/json_record.hpp"
 
 namespace swarmbot::hill_crossing {
 
 // ordered: files list the fields in the order the issue documents them.
-using json = nlohmann::ordered_json;
+using json = ex::record_json;  // nlohmann::ordered_json
 
 // Bumped when a field changes meaning; merge refuses files of another version.
 inline constexpr int json_format_version = 1;

@@ -1,6 +1,9 @@
 #pragma once
 // Run one hill-crossing trial: N controllers of one strategy on the kinematic mock.
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -59,19 +62,88 @@ struct ReplayLog {
     std::uint64_t ticks() const { return robots == 0 ? 0 : frames.size() / robots; }
 };
 
+// The bookkeeping of one trial, apart from who computes the commands: run_trial (controllers
+// in-process) and sbot_board_emulator (controllers on the CAN bus) both create the world, and
+// after every World::step() call observe(); finish() gives the record. Same world, same steps:
+// same record, whoever drives it.
+class TrialTracker {
+public:
+    explicit TrialTracker(const TrialSpec& spec)
+        : limit_(tick_limit(spec.scenario)), done_(limit_ == 0) {
+        rec_.strategy = spec.strategy;
+        rec_.scenario = spec.scenario;
+        rec_.seed = spec.seed;
+        rec_.failure = Failure::timeout;  // until the trial ends otherwise
+    }
+
+    // Ticks a trial may last: its time limit at 10 Hz.
+    static std::uint64_t tick_limit(const Scenario& sc) {
+        return static_cast<std::uint64_t>(std::ceil(sc.time_limit_s / 0.1 - 1e-9));
+    }
+
+    // The record of a trial whose world could not be created.
+    static TrialRecord invalid(const TrialSpec& spec, const char* parameter) {
+        TrialRecord rec;
+        rec.strategy = spec.strategy;
+        rec.scenario = spec.scenario;
+        rec.seed = spec.seed;
+        rec.failure = Failure::invalid;
+        rec.error = parameter;
+        return rec;
+    }
+
+    // Called after each World::step(). Returns true when the trial ended: every s-bot in the
+    // target zone (success), an s-bot toppled, or the time limit reached. Ends once.
+    bool observe(const mock::World& world) {
+        if (done_) return true;
+        ++observed_;
+        std::size_t largest = 1;
+        for (std::size_t i = 0; i < world.robot_count(); ++i) largest = std::max(largest, world.robot(i).swarmbot_size);
+        if (largest > rec_.swarmbot_size) {
+            rec_.swarmbot_size = largest;
+            rec_.time_to_assemble_s = world.time();
+        }
+        if (world.toppled_count() > 0) {
+            rec_.failure = Failure::toppled;
+            done_ = true;
+        } else if (world.all_in_target_zone()) {
+            rec_.failure = Failure::none;
+            rec_.success = true;
+            rec_.completion_time_s = world.time();
+            done_ = true;
+        } else if (observed_ >= limit_) {
+            done_ = true;  // timeout
+        }
+        return done_;
+    }
+
+    bool done() const { return done_; }
+    std::uint64_t tick_limit() const { return limit_; }
+
+    // The record, from the world as it is now. `retreat_cycles` comes from the controllers
+    // (their memory), which only an in-process run can read.
+    TrialRecord finish(const mock::World& world, int retreat_cycles = 0) const {
+        TrialRecord rec = rec_;
+        rec.assembled = rec.swarmbot_size >= 2;
+        rec.toppled = world.toppled_count();
+        rec.ticks = world.tick();
+        rec.trajectory_hash = world.trajectory_hash();
+        rec.retreat_cycles = retreat_cycles;
+        return rec;
+    }
+
+private:
+    TrialRecord rec_{};
+    std::uint64_t limit_ = 0;
+    std::uint64_t observed_ = 0;
+    bool done_ = false;
+};
+
 namespace detail {
 template <class Strategy>
 TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Parameters& params) {
-    TrialRecord rec;
-    rec.strategy = spec.strategy;
-    rec.scenario = spec.scenario;
-    rec.seed = spec.seed;
     auto created = mock::World::create(world_params(spec.scenario, spec.seed));
-    if (!created.ok()) {
-        rec.failure = Failure::invalid;
-        rec.error = created.error().parameter;
-        return rec;
-    }
+    if (!created.ok()) return TrialTracker::invalid(spec, created.error().parameter);
     mock::World& world = created.world();
     using C = Controller<Strategy, mock::MockHAL>;
     using M = typename C::machine_type;
@@ -87,9 +159,8 @@ TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Param
         replay->state_names.clear();
         for (hsm::StateId s = 0; s < M::state_count; ++s) replay->state_names.push_back(M::state_name(s));
     }
-    const auto limit = static_cast<std::uint64_t>(std::ceil(spec.scenario.time_limit_s / 0.1 - 1e-9));
-    rec.failure = Failure::timeout;
-    for (std::uint64_t t = 0; t < limit; ++t) {
+    TrialTracker tracker(spec);
+    while (!tracker.done()) {
         for (auto& c : controllers) c->tick();
         world.step();
         if (replay != nullptr) {
@@ -100,29 +171,11 @@ TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Param
                                                     v.leds, v.grips, v.toppled, controllers[i]->machine().active()});
             }
         }
-        std::size_t largest = 1;
-        for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, world.robot(i).swarmbot_size);
-        if (largest > rec.swarmbot_size) {
-            rec.swarmbot_size = largest;
-            rec.time_to_assemble_s = world.time();
-        }
-        if (world.toppled_count() > 0) {
-            rec.failure = Failure::toppled;
-            break;
-        }
-        if (world.all_in_target_zone()) {
-            rec.failure = Failure::none;
-            rec.success = true;
-            rec.completion_time_s = world.time();
-            break;
-        }
+        tracker.observe(world);
     }
-    rec.assembled = rec.swarmbot_size >= 2;
-    rec.toppled = world.toppled_count();
-    rec.ticks = world.tick();
-    rec.trajectory_hash = world.trajectory_hash();
-    for (auto& c : controllers) rec.retreat_cycles = std::max(rec.retreat_cycles, c->memory().retreat_cycles);
-    return rec;
+    int retreat_cycles = 0;
+    for (auto& c : controllers) retreat_cycles = std::max(retreat_cycles, c->memory().retreat_cycles);
+    return tracker.finish(world, retreat_cycles);
 }
 }  // namespace detail
 
