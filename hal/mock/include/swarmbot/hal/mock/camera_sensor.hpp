@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "swarmbot/hal.hpp"
 #include "swarmbot/random.hpp"
@@ -45,6 +46,28 @@ inline float light_bearing(const WorldState& w, std::size_t i) {
     return wrap_angle_f(fast_atan2(d.y, d.x) - self.heading);
 }
 
+// Whether robot b (relative centre (bx, by), |.|^2 = b2) can hide any point of the ring of radius
+// r around a (relative centre (ax, ay), |.|^2 = a2) from the observer at the origin: a sight line
+// to a ring point passes within r of the segment from the origin to a's centre, so an occluding
+// disc (radius <= r) has its centre within 2r of that segment. `lim` is (2r)^2 with a relative
+// margin far above rounding, so this never rejects a pair the exact per-LED test would accept.
+inline bool may_occlude(double ax, double ay, double a2, double bx, double by, double b2, double lim) {
+    const double p = ax * bx + ay * by;
+    if (p <= 0.0) return b2 < lim;
+    if (p >= a2) {
+        const double ex = bx - ax, ey = by - ay;
+        return ex * ex + ey * ey < lim;
+    }
+    return b2 * a2 - p * p < lim * a2;
+}
+
+// Cost: the observer's neighbours are gathered once; every lit LED in range becomes a candidate;
+// occlusion is decided per candidate only against the few neighbours that may_occlude() its
+// owner (per-pair rejection before any per-LED work); then the visible candidates are ranked
+// nearest first and only the kept ones pay for a bearing. The result (which blobs, their order,
+// the noise draws) is exactly that of testing every candidate against every neighbour in rank
+// order: occlusion does not depend on the order, and dropping hidden candidates keeps the
+// relative order of the others.
 inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& out, Random& noise) {
     const RobotState& self = w.robots[i];
     const Vec2 o = self.position;
@@ -57,111 +80,148 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
 
     // Robots whose ring reaches into camera range (uninitialised scratch: filled before use).
     std::uint32_t near[camera_neighbour_capacity];
-    double near_x[camera_neighbour_capacity], near_y[camera_neighbour_capacity];
+    double near_px[camera_neighbour_capacity], near_py[camera_neighbour_capacity];  // centre
+    double near_x[camera_neighbour_capacity], near_y[camera_neighbour_capacity];    // centre - o
+    double near_d2[camera_neighbour_capacity];  // squared centre distance
     double near_hx[camera_neighbour_capacity], near_hy[camera_neighbour_capacity];  // heading
     double near_gap[camera_neighbour_capacity];  // centre distance - radius
     std::size_t near_count = 0;
     w.grid.for_each_near(o, [&](const GridEntry& e) {
         if (e.index == i || near_count == camera_neighbour_capacity) return;
         const Vec2 q = e.position;
-        const double d2 = (q - o).norm2();
+        const double qx = q.x - o.x, qy = q.y - o.y;
+        const double d2 = qx * qx + qy * qy;
         if (d2 >= centre_range * centre_range) return;
         near[near_count] = e.index;
         near_hx[near_count] = e.heading_dir.x;
         near_hy[near_count] = e.heading_dir.y;
-        near_x[near_count] = q.x;
-        near_y[near_count] = q.y;
+        near_px[near_count] = q.x;
+        near_py[near_count] = q.y;
+        near_x[near_count] = qx;
+        near_y[near_count] = qy;
+        near_d2[near_count] = d2;
         near_gap[near_count] = std::sqrt(d2) - r;
         ++near_count;
     });
 
-    // Every lit LED in range: squared distance, offset from the observer, owner and group.
+    // Every lit LED in range, grouped by owner (owner a's are [cand_begin[a], cand_begin[a + 1])):
+    // offset from the observer, squared distance, colour.
     constexpr std::size_t cap = camera_neighbour_capacity * led_count;
     double cand_d2[cap], led_x[cap], led_y[cap];
-    std::uint16_t cand_owner[cap];
-    std::uint8_t cand_group[cap];
+    Colour cand_colour[cap];
+    std::uint16_t cand_begin[camera_neighbour_capacity + 1];
     std::size_t n = 0;
     for (std::size_t a = 0; a < near_count; ++a) {
+        cand_begin[a] = static_cast<std::uint16_t>(n);
         if (near_gap[a] > range) continue;  // its ring is beyond range everywhere
         const ActuatorCommands& cmd = w.commands[near[a]];
         const double c = near_hx[a], s = near_hy[a];
+        const double qx = near_px[a], qy = near_py[a];
         for (std::size_t k = 0; k < led_count; ++k) {
             if (cmd.leds[k] == Colour::off) continue;
             const Vec2 out_dir = rotate(w.led_dirs[k], c, s);
-            const double dx = near_x[a] + out_dir.x * r - o.x, dy = near_y[a] + out_dir.y * r - o.y;
+            const double dx = qx + out_dir.x * r - o.x, dy = qy + out_dir.y * r - o.y;
             const double dist2 = dx * dx + dy * dy;
             if (dist2 > range2) continue;
             if (self_occlusion && (dx * out_dir.x + dy * out_dir.y) >= 0.0) continue;  // faces away
             cand_d2[n] = dist2;
             led_x[n] = dx;
             led_y[n] = dy;
-            cand_owner[n] = static_cast<std::uint16_t>(a);
-            cand_group[n] = static_cast<std::uint8_t>(k);
+            cand_colour[n] = cmd.leds[k];
             ++n;
         }
     }
+    cand_begin[near_count] = static_cast<std::uint16_t>(n);
+
+    // Occlusion: hidden by a nearer robot other than the owner.
+    bool hidden[cap];
+    for (std::size_t c = 0; c < n; ++c) hidden[c] = false;
+    double cand_dist[cap];  // sqrt(cand_d2), filled for an owner once it has a possible occluder
+    const double rr = r * r * (1.0 - 1e-9);
+    const double lim = 4.0 * r * r * (1.0 + 1e-6);
+    for (std::size_t a = 0; a < near_count; ++a) {
+        const std::size_t cb = cand_begin[a], ce = cand_begin[a + 1];
+        if (cb == ce) continue;
+        double max_d2 = cand_d2[cb];
+        for (std::size_t c = cb + 1; c < ce; ++c) max_d2 = cand_d2[c] > max_d2 ? cand_d2[c] : max_d2;
+        const double max_dist = std::sqrt(max_d2);  // = the largest candidate distance (sqrt is monotone)
+        bool dists = false;
+        for (std::size_t b = 0; b < near_count; ++b) {
+            if (b == a || !(near_gap[b] < max_dist)) continue;
+            if (!may_occlude(near_x[a], near_y[a], near_d2[a], near_x[b], near_y[b], near_d2[b], lim)) continue;
+            if (!dists) {
+                for (std::size_t c = cb; c < ce; ++c) cand_dist[c] = std::sqrt(cand_d2[c]);
+                dists = true;
+            }
+            const double qx = near_x[b], qy = near_y[b], q2 = near_d2[b];
+            for (std::size_t c = cb; c < ce; ++c) {
+                const double dx = led_x[c], dy = led_y[c], len2 = cand_d2[c];
+                const double proj = qx * dx + qy * dy;
+                const double ex = qx - dx, ey = qy - dy;
+                // Closest point of the segment: the LED end, or the interior (proj in (0, len2)).
+                // (proj <= 0 would put the observer inside that robot: overlap, not occlusion.)
+                const bool beyond = proj >= len2;
+                const bool hit = beyond ? (ex * ex + ey * ey < rr) : (q2 * len2 - proj * proj < rr * len2);
+                hidden[c] |= (near_gap[b] < cand_dist[c]) & (proj > 0.0) & hit;
+            }
+        }
+    }
+    std::uint16_t visible[cap];
+    std::size_t m = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+        visible[m] = static_cast<std::uint16_t>(c);
+        m += hidden[c] ? 0 : 1;
+    }
+
     // Nearest first. The sort key is the squared distance as a float with its 6 low mantissa
-    // bits replaced by the generation index (so distances equal to within 1e-5 relative come in
-    // generation order); positive floats order like their bit patterns, so keys are compared as
-    // integers. It is a total order, so the result does not depend on how it is computed: for the
-    // usual few dozen candidates each rank is counted branch-free (a comparison sort's branches
-    // are unpredictable and cost more), beyond that a sort is used.
+    // bits replaced by the candidate's position in generation order (so distances equal to within
+    // 1e-5 relative come in generation order); positive floats order like their bit patterns, so
+    // keys are compared as integers. It is a total order, so the result does not depend on how
+    // it is computed: for the usual few dozen candidates each rank is counted branch-free (a
+    // comparison sort's branches are unpredictable and cost more), beyond that a sort is used.
+    // Only ranks below `need` are used when no blob can be missed.
+    const std::size_t need = miss > 0.0 ? m : (m < max_blobs ? m : max_blobs);
     std::uint16_t order[cap];
-    if (n <= 64) {
+    if (m <= 64) {
+        // Padded to whole blocks of 8 with keys above any real one (squared distances are far
+        // below float bit pattern 0x7fffffff), so the counting loop vectorises.
         std::int32_t key[64];
-        for (std::size_t c = 0; c < n; ++c) {
-            const float f = static_cast<float>(cand_d2[c]);
+        const std::size_t padded = (m + 7) & ~std::size_t{7};
+        for (std::size_t v = 0; v < m; ++v) {
+            const float f = static_cast<float>(cand_d2[visible[v]]);
             std::int32_t bits;
             std::memcpy(&bits, &f, sizeof bits);
-            key[c] = (bits & ~std::int32_t{63}) | static_cast<std::int32_t>(c);
+            key[v] = (bits & ~std::int32_t{63}) | static_cast<std::int32_t>(v);
         }
-        for (std::size_t c = 0; c < n; ++c) {
+        for (std::size_t v = m; v < padded; ++v) key[v] = std::numeric_limits<std::int32_t>::max();
+        for (std::size_t v = 0; v < m; ++v) {
+            const std::int32_t kv = key[v];
             std::int32_t rank = 0;
-            const std::int32_t kc = key[c];
-            for (std::size_t j = 0; j < n; ++j) rank += key[j] < kc ? 1 : 0;
-            order[rank] = static_cast<std::uint16_t>(c);
+            for (std::size_t j0 = 0; j0 < padded; j0 += 8)
+                for (std::size_t j = j0; j < j0 + 8; ++j) rank += key[j] < kv ? 1 : 0;
+            if (static_cast<std::size_t>(rank) < need) order[rank] = visible[v];
         }
     } else {
         // Same order with a wider index field.
         std::uint64_t key[cap];
-        for (std::size_t c = 0; c < n; ++c) {
-            const float f = static_cast<float>(cand_d2[c]);
+        for (std::size_t v = 0; v < m; ++v) {
+            const float f = static_cast<float>(cand_d2[visible[v]]);
             std::uint32_t bits;
             std::memcpy(&bits, &f, sizeof bits);
-            key[c] = (static_cast<std::uint64_t>(bits & ~std::uint32_t{63}) << 32) | c;
+            key[v] = (static_cast<std::uint64_t>(bits & ~std::uint32_t{63}) << 32) | v;
         }
-        std::sort(key, key + n);
-        for (std::size_t c = 0; c < n; ++c) order[c] = static_cast<std::uint16_t>(key[c] & 0xFFFFu);
+        std::partial_sort(key, key + need, key + m);
+        for (std::size_t v = 0; v < need; ++v) order[v] = visible[key[v] & 0xFFFFu];
     }
 
     std::size_t kept = 0;
-    for (std::size_t rank = 0; rank < n && kept < max_blobs; ++rank) {
+    for (std::size_t rank = 0; rank < need && kept < max_blobs; ++rank) {
         const std::size_t c = order[rank];
-        const std::size_t a = cand_owner[c];
-        const Vec2 d{led_x[c], led_y[c]};
-        const double dist = std::sqrt(cand_d2[c]);
-        // Occluded by a nearer robot other than the owner? Evaluated branch-free for every
-        // neighbour (the outcomes are unpredictable; arithmetic is cheaper than mispredictions).
-        const double len2 = cand_d2[c];
-        const double rr = r * r * (1.0 - 1e-9);
-        int hidden = 0;
-        for (std::size_t b = 0; b < near_count; ++b) {
-            const double qx = near_x[b] - o.x, qy = near_y[b] - o.y;
-            const double proj = qx * d.x + qy * d.y;
-            const double q2 = qx * qx + qy * qy;
-            const double ex = qx - d.x, ey = qy - d.y;
-            // Closest point of the segment: the LED end, or the interior (proj in (0, len2)).
-            // (proj <= 0 would put the observer inside that robot: overlap, not occlusion.)
-            const bool beyond = proj >= len2;
-            const bool hit = beyond ? (ex * ex + ey * ey < rr) : (q2 * len2 - proj * proj < rr * len2);
-            hidden |= static_cast<int>((b != a) & (near_gap[b] < dist) & (proj > 0.0) & hit);
-        }
-        if (hidden != 0) continue;
         if (miss > 0.0 && noise.chance(static_cast<float>(miss))) continue;
         Blob& blob = out.blobs[kept++];
-        blob.colour = w.commands[near[a]].leds[cand_group[c]];
-        blob.bearing = wrap_angle_f(fast_atan2(d.y, d.x) - self.heading);
-        blob.distance = static_cast<float>(dist);
+        blob.colour = cand_colour[c];
+        blob.bearing = wrap_angle_f(fast_atan2(led_y[c], led_x[c]) - self.heading);
+        blob.distance = static_cast<float>(std::sqrt(cand_d2[c]));
     }
     out.count = static_cast<std::uint8_t>(kept);
     for (std::size_t k = kept; k < max_blobs; ++k) out.blobs[k] = Blob{};

@@ -15,7 +15,15 @@ constexpr double rad_to_deg(double rad) { return rad * (180.0 / pi_d); }
 // Angle wrapped to [-pi, pi).
 inline double wrap_angle(double a) {
     if (a >= -pi_d && a < pi_d) return a;
-    double w = std::fmod(a + pi_d, two_pi_d);
+    // fmod(t, 2 pi) for t = a + pi. It is exact, so where the result is a single subtraction or
+    // t itself it is computed without the library call (one turn out is the common case: a
+    // difference of two wrapped angles): for t in [2 pi, 4 pi) t - 2 pi is exact (Sterbenz), for
+    // t in (-2 pi, 0) fmod returns t.
+    const double t = a + pi_d;
+    double w;
+    if (t >= two_pi_d && t < 2.0 * two_pi_d) w = t - two_pi_d;
+    else if (t < 0.0 && t > -two_pi_d) w = t;
+    else w = std::fmod(t, two_pi_d);
     if (w < 0.0) w += two_pi_d;
     w -= pi_d;
     return w >= pi_d ? -pi_d : w;

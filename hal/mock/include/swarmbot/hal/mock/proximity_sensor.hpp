@@ -62,9 +62,14 @@ inline std::array<float, proximity_sensor_count> proximity_distances(const World
         pos[k] = self.position + dir[k] * r;
         best[k] = none;
     }
-    // Walls: outward normals and distances from each sensor.
+    // Walls: outward normals and distances from each sensor. A wall no sensor is nearer than
+    // `none` to cannot change any reading (each is skipped by the `dist >= best` test below), so
+    // robots farther than radius + none (+ a margin over rounding) from every wall skip them all.
     const double L = w.params.arena_length, W = w.params.arena_width;
-    for (std::size_t k = 0; k < proximity_sensor_count; ++k) {
+    const Vec2 p0 = self.position;
+    const double clear = r + none + 1e-9;
+    const bool near_wall = p0.x < clear || p0.y < clear || L - p0.x < clear || W - p0.y < clear;
+    for (std::size_t k = 0; k < proximity_sensor_count && near_wall; ++k) {
         const Vec2 p = pos[k];
         const double dist[4] = {p.x, L - p.x, p.y, W - p.y};
         const Vec2 normal[4] = {{-1.0, 0.0}, {1.0, 0.0}, {0.0, -1.0}, {0.0, 1.0}};
@@ -74,13 +79,23 @@ inline std::array<float, proximity_sensor_count> proximity_distances(const World
             if (d < best[k]) best[k] = d;
         }
     }
-    // Other robots within reach of any sensor.
+    // Other robots within reach of any sensor. Seen from the robot's centre, every point of
+    // sensor k's cone lies within the cone's half-angle h of dir[k] (the cone starts on the ring
+    // and opens along dir[k]), and every point of a disc at distance D within asin(r / D) of its
+    // centre; so the disc can only meet cones whose axis is within h + asin(r / D) of it:
+    // dir[k] . (q - p) >= D cos(h + asin(r / D)) = cos h sqrt(D^2 - r^2) - sin h r. Sensors
+    // failing that (with a margin far above rounding) would return `none`; they are not asked.
     const double reach = 2.0 * r + none;
     w.grid.for_each_near(self.position, [&](const GridEntry& e) {
         if (e.index == i) return;
         const Vec2 q = e.position;
-        if ((q - self.position).norm2() >= reach * reach) return;
+        const Vec2 v0 = q - self.position;
+        const double d2 = v0.norm2();
+        if (d2 >= reach * reach) return;
+        const double excess = d2 - r * r;
+        const double window = excess > 1e-6 * r * r ? ch * std::sqrt(excess) - sh * r - 1e-9 : -reach;
         for (std::size_t k = 0; k < proximity_sensor_count; ++k) {
+            if (dir[k].dot(v0) < window) continue;
             const double d = cone_distance_to_disc(pos[k], dir[k], ch, sh, q, r, none);
             if (d < best[k]) best[k] = d;
         }
