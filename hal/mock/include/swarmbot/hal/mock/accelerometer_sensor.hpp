@@ -31,13 +31,16 @@
 
 namespace swarmbot::mock {
 
-// Reading for a robot of turret heading `heading` on ground of gradient g (no noise).
-inline Eigen::Vector3d accelerometer_on_ground(Vec2 g, double heading) {
+// Reading for a robot whose turret heading has cosine c and sine s, on ground of gradient g (no
+// noise).
+inline Eigen::Vector3d accelerometer_on_ground(Vec2 g, double c, double s) {
     const Eigen::Vector3d n = Eigen::Vector3d(-g.x, -g.y, 1.0).normalized();
-    const double c = std::cos(heading), s = std::sin(heading);
     const Eigen::Vector3d xb = Eigen::Vector3d(c, s, g.x * c + g.y * s).normalized();
     const Eigen::Vector3d yb = n.cross(xb);
     return gravity * Eigen::Vector3d(xb.z(), yb.z(), n.z());
+}
+inline Eigen::Vector3d accelerometer_on_ground(Vec2 g, double heading) {
+    return accelerometer_on_ground(g, std::cos(heading), std::sin(heading));
 }
 
 inline Eigen::Vector3f accelerometer_reading(const WorldState& w, std::size_t i, Random& noise) {
@@ -48,7 +51,9 @@ inline Eigen::Vector3f accelerometer_reading(const WorldState& w, std::size_t i,
         const double b = Terrain::uphill_direction_of(g) - r.heading;
         a = Eigen::Vector3d(gravity * std::cos(b), gravity * std::sin(b), 0.0);
     } else {
-        a = accelerometer_on_ground(g, r.heading);
+        // heading_dir is unit(heading) whenever sensors read (WorldState keeps it so): the same
+        // cosine and sine, without computing them again.
+        a = accelerometer_on_ground(g, r.heading_dir.x, r.heading_dir.y);
     }
     const double sigma = deg_to_rad(w.params.faults.accelerometer_noise_deg);
     if (sigma > 0.0) {

@@ -105,31 +105,37 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
     });
 
     // Every lit LED in range, grouped by owner (owner a's are [cand_begin[a], cand_begin[a + 1])):
-    // offset from the observer, squared distance, colour.
+    // offset from the observer, squared distance, colour; cand_max2[a] is the largest squared
+    // distance among owner a's candidates.
     constexpr std::size_t cap = camera_neighbour_capacity * led_count;
     double cand_d2[cap], led_x[cap], led_y[cap];
     Colour cand_colour[cap];
     std::uint16_t cand_begin[camera_neighbour_capacity + 1];
+    double cand_max2[camera_neighbour_capacity];
     std::size_t n = 0;
     for (std::size_t a = 0; a < near_count; ++a) {
         cand_begin[a] = static_cast<std::uint16_t>(n);
-        if (near_gap[a] > range) continue;  // its ring is beyond range everywhere
-        const ActuatorCommands& cmd = w.commands[near[a]];
-        const double c = near_hx[a], s = near_hy[a];
-        const double qx = near_px[a], qy = near_py[a];
-        for (std::size_t k = 0; k < led_count; ++k) {
-            if (cmd.leds[k] == Colour::off) continue;
-            const Vec2 out_dir = rotate(w.led_dirs[k], c, s);
-            const double dx = qx + out_dir.x * r - o.x, dy = qy + out_dir.y * r - o.y;
-            const double dist2 = dx * dx + dy * dy;
-            if (dist2 > range2) continue;
-            if (self_occlusion && (dx * out_dir.x + dy * out_dir.y) >= 0.0) continue;  // faces away
-            cand_d2[n] = dist2;
-            led_x[n] = dx;
-            led_y[n] = dy;
-            cand_colour[n] = cmd.leds[k];
-            ++n;
+        double max2 = 0.0;
+        if (near_gap[a] <= range) {  // else its ring is beyond range everywhere
+            const ActuatorCommands& cmd = w.commands[near[a]];
+            const double c = near_hx[a], s = near_hy[a];
+            const double qx = near_px[a], qy = near_py[a];
+            for (std::size_t k = 0; k < led_count; ++k) {
+                if (cmd.leds[k] == Colour::off) continue;
+                const Vec2 out_dir = rotate(w.led_dirs[k], c, s);
+                const double dx = qx + out_dir.x * r - o.x, dy = qy + out_dir.y * r - o.y;
+                const double dist2 = dx * dx + dy * dy;
+                if (dist2 > range2) continue;
+                if (self_occlusion && (dx * out_dir.x + dy * out_dir.y) >= 0.0) continue;  // faces away
+                cand_d2[n] = dist2;
+                led_x[n] = dx;
+                led_y[n] = dy;
+                cand_colour[n] = cmd.leds[k];
+                max2 = dist2 > max2 ? dist2 : max2;
+                ++n;
+            }
         }
+        cand_max2[a] = max2;
     }
     cand_begin[near_count] = static_cast<std::uint16_t>(n);
 
@@ -142,9 +148,7 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
     for (std::size_t a = 0; a < near_count; ++a) {
         const std::size_t cb = cand_begin[a], ce = cand_begin[a + 1];
         if (cb == ce) continue;
-        double max_d2 = cand_d2[cb];
-        for (std::size_t c = cb + 1; c < ce; ++c) max_d2 = cand_d2[c] > max_d2 ? cand_d2[c] : max_d2;
-        const double max_dist = std::sqrt(max_d2);  // = the largest candidate distance (sqrt is monotone)
+        const double max_dist = std::sqrt(cand_max2[a]);  // = the largest candidate distance (sqrt is monotone)
         bool dists = false;
         for (std::size_t b = 0; b < near_count; ++b) {
             if (b == a || !(near_gap[b] < max_dist)) continue;

@@ -3,9 +3,17 @@
 //
 // Cells are at least as large as the largest query radius, so a query only visits the 3 x 3
 // cells around the query point: at constant robot density the cost per query is constant, and
-// so is the cost per robot as the swarm grows. rebuild() is a counting sort (stable, so items in
-// a cell are in index order and every query visits neighbours in a deterministic order). All
+// so is the cost per robot as the swarm grows. rebuild() sorts the items by cell, stably (items
+// in a cell are in index order, so every query visits neighbours in a deterministic order). All
 // storage is sized in configure(); rebuild() and queries never allocate.
+//
+// Rebuild cost is kept low for a fine grid over a sparse swarm (the contact grid has ~10 cells per
+// robot at 4 robots per m^2), where a counting sort spends most of its time clearing and summing
+// empty cells: with many cells per item the items are sorted by an LSD radix sort on the cell
+// index instead, and each cell's start is then written in runs (plain stores, no dependency
+// chain). Both sorts are stable, so the order is the same. When no item changed cell since the
+// last rebuild (the collision passes within one substep move robots by millimetres), the order
+// is kept and only the entries are refreshed.
 
 #include <algorithm>
 #include <cmath>
@@ -34,11 +42,20 @@ public:
         inv_cell_ = 1.0 / cell_size;
         nx_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / cell_size)));
         ny_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(width / cell_size)));
-        start_.assign(nx_ * ny_ + 1, 0);
-        cursor_.assign(nx_ * ny_, 0);
+        const std::size_t cells = nx_ * ny_;
+        start_.assign(cells + 1, 0);
         items_.assign(capacity, GridEntry{});
         cell_of_.assign(capacity, 0);
+        slot_.assign(capacity, 0);
+        order_.assign(capacity, 0);
+        order_tmp_.assign(capacity, 0);
+        radix_passes_ = 0;
+        for (std::size_t span = 1; span < cells; span <<= radix_bits) ++radix_passes_;
+        // Counting sort over cells while it costs no more than the radix passes.
+        counting_ = cells <= radix_passes_ * (radix_buckets + capacity) || capacity == 0;
+        counts_.assign(counting_ ? cells + 1 : radix_buckets, 0);
         count_ = 0;
+        built_ = false;
     }
 
     std::size_t cell_index(Vec2 p) const {
@@ -48,21 +65,39 @@ public:
     // `entry(i)` gives item i's entry, for i in [0, n), n <= capacity.
     template <class EntryOf>
     void rebuild(std::size_t n, EntryOf&& entry) {
-        count_ = n;
-        std::fill(start_.begin(), start_.end(), 0u);
-        for (std::size_t i = 0; i < n; ++i) {
-            auto c = static_cast<std::uint32_t>(cell_index(entry(i).position));
-            cell_of_[i] = c;
-            ++start_[c + 1];
+        if (built_ && n == count_) {
+            // Same cells as last time: same order, fresh entries.
+            std::size_t i = 0;
+            for (; i < n; ++i) {
+                const GridEntry e = entry(i);
+                if (static_cast<std::uint32_t>(cell_index(e.position)) != cell_of_[i]) break;
+                items_[slot_[i]] = e;
+            }
+            if (i == n) return;
         }
-        for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-        // start_[c] is now where cell c begins; fill forwards so each cell is in index order.
-        std::copy(start_.begin(), start_.end() - 1, cursor_.begin());
-        for (std::size_t i = 0; i < n; ++i) items_[cursor_[cell_of_[i]]++] = entry(i);
+        count_ = n;
+        built_ = true;
+        for (std::size_t i = 0; i < n; ++i) cell_of_[i] = static_cast<std::uint32_t>(cell_index(entry(i).position));
+        if (counting_) sort_counting(n); else sort_radix(n);
+        // order_[k] is the item in position k; start_[c] the first position of cell c or after.
+        std::size_t next_cell = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::uint32_t i = order_[k];
+            items_[k] = entry(i);
+            slot_[i] = static_cast<std::uint32_t>(k);
+            const std::size_t c = cell_of_[i];
+            if (c >= next_cell) {
+                std::fill(start_.begin() + static_cast<std::ptrdiff_t>(next_cell),
+                          start_.begin() + static_cast<std::ptrdiff_t>(c + 1), static_cast<std::uint32_t>(k));
+                next_cell = c + 1;
+            }
+        }
+        std::fill(start_.begin() + static_cast<std::ptrdiff_t>(next_cell), start_.end(), static_cast<std::uint32_t>(n));
     }
 
     // Calls f(entry) for every item in the 3 x 3 cells around p: a superset of the items within
-    // cell_size() of p. Entries are as of the last rebuild.
+    // cell_size() of p. Entries are as of the last rebuild. Order: rows upwards, cells left to
+    // right, each cell's items in index order.
     template <class F>
     void for_each_near(Vec2 p, F&& f) const {
         const std::size_t x0 = cx(p.x), y0 = cy(p.y);
@@ -83,6 +118,38 @@ public:
     std::size_t cells_y() const { return ny_; }
 
 private:
+    static constexpr unsigned radix_bits = 11;
+    static constexpr std::size_t radix_buckets = std::size_t{1} << radix_bits;
+
+    // Stable counting sort of [0, n) by cell_of_ into order_.
+    void sort_counting(std::size_t n) {
+        std::fill(counts_.begin(), counts_.end(), 0u);
+        for (std::size_t i = 0; i < n; ++i) ++counts_[cell_of_[i] + 1];
+        for (std::size_t c = 1; c < counts_.size(); ++c) counts_[c] += counts_[c - 1];
+        for (std::size_t i = 0; i < n; ++i) order_[counts_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+
+    // Stable LSD radix sort of [0, n) by cell_of_ into order_.
+    void sort_radix(std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<std::uint32_t>(i);
+        for (unsigned pass = 0; pass < radix_passes_; ++pass) {
+            const unsigned shift = pass * radix_bits;
+            std::fill(counts_.begin(), counts_.end(), 0u);
+            for (std::size_t k = 0; k < n; ++k) ++counts_[(cell_of_[order_[k]] >> shift) & (radix_buckets - 1)];
+            std::uint32_t sum = 0;
+            for (std::uint32_t& c : counts_) {
+                const std::uint32_t v = c;
+                c = sum;
+                sum += v;
+            }
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::uint32_t i = order_[k];
+                order_tmp_[counts_[(cell_of_[i] >> shift) & (radix_buckets - 1)]++] = i;
+            }
+            order_.swap(order_tmp_);
+        }
+    }
+
     std::size_t cx(double x) const {
         double v = x * inv_cell_;
         if (!(v > 0.0)) return 0;  // also NaN
@@ -100,10 +167,16 @@ private:
     double inv_cell_ = 1.0;
     std::size_t nx_ = 1, ny_ = 1;
     std::size_t count_ = 0;
-    std::vector<std::uint32_t> start_;    // cells + 1 prefix sums
-    std::vector<GridEntry> items_;        // entries sorted by cell, then index
-    std::vector<std::uint32_t> cell_of_;  // each item's cell
-    std::vector<std::uint32_t> cursor_;   // fill cursor per cell (scratch)
+    bool built_ = false;
+    bool counting_ = true;
+    unsigned radix_passes_ = 0;
+    std::vector<std::uint32_t> start_;     // cells + 1: first position of each cell
+    std::vector<GridEntry> items_;         // entries sorted by cell, then index
+    std::vector<std::uint32_t> cell_of_;   // each item's cell
+    std::vector<std::uint32_t> slot_;      // each item's position in items_
+    std::vector<std::uint32_t> order_;     // item at each position (scratch of the sort)
+    std::vector<std::uint32_t> order_tmp_;
+    std::vector<std::uint32_t> counts_;    // counting-sort or radix buckets (scratch)
 };
 
 }  // namespace swarmbot::mock
