@@ -73,6 +73,9 @@ struct ApproachConfig {
     Pose assembler{};               // the assembling s-bot
     std::size_t reference = 0;      // red s-bot its distance and bearing are measured from
     double distance = 0.0;          // m, centre to centre from the reference
+    // How the structure invites grips (behaviours::set_invitation_leds): any = every s-bot all
+    // red; linear = a lone seed all red, otherwise only the chain's last s-bot, at its rear.
+    behaviours::Morphology targets = behaviours::Morphology::any;
 };
 
 // Centres of the red s-bots of a configuration: s-bot k > 0 sits behind s-bot k - 1 along its
@@ -93,10 +96,11 @@ inline mock::WorldParams trial_world_params(std::size_t robots, std::uint64_t se
     return wp;
 }
 
-inline ApproachConfig make_config(std::uint64_t id) {
+inline ApproachConfig make_config(std::uint64_t id, behaviours::Morphology targets = behaviours::Morphology::any) {
     Random rng(id);
     ApproachConfig c;
     c.id = id;
+    c.targets = targets;
     c.red_count = 1 + rng.below(static_cast<std::uint32_t>(max_red));
     c.red_heading[0] = static_cast<double>(rng.uniform(-pi, pi));
     // A straight line one time in three, otherwise a chain bent by up to max_chain_bend per link.
@@ -158,8 +162,14 @@ inline TrialResult run_trial(const PerceptronWeights& weights, const ApproachCon
     }
     if (w.set_pose(a, c.assembler.x, c.assembler.y, c.assembler.heading, 0.0)) return r;
 
-    ActuatorCommands red_cmd{};
-    red_cmd.leds.fill(Colour::red);
+    // The structure's LEDs, as Wait and Assembly Seed light them (steady state: no grip signal).
+    std::array<ActuatorCommands, max_red> red_cmd{};
+    for (std::size_t k = 0; k < c.red_count; ++k) {
+        Percepts structure{};
+        structure.gripper.connected = k > 0;              // s-bot k > 0 grips s-bot k - 1
+        const bool gripped = k + 1 < c.red_count;         // s-bot k + 1 grips it
+        behaviours::set_invitation_leds(red_cmd[k], c.targets, structure, gripped);
+    }
     for (std::size_t k = 0; k < c.red_count; ++k) {
         w.hal(k).configure();
         w.hal(k).activate();
@@ -173,7 +183,7 @@ inline TrialResult run_trial(const PerceptronWeights& weights, const ApproachCon
 
     const auto limit = static_cast<std::uint64_t>(std::llround(trial_time_limit / mock::control_period));
     for (std::uint64_t t = 0; t < limit; ++t) {
-        for (std::size_t k = 0; k < c.red_count; ++k) w.hal(k).write(red_cmd);
+        for (std::size_t k = 0; k < c.red_count; ++k) w.hal(k).write(red_cmd[k]);
         ctl.tick();
         if (!ctl.machine().template is<SelfAssemble<strategies::Basic>>()) {
             r.success = ctl.machine().template is<Wait<strategies::Basic>>();

@@ -70,6 +70,7 @@ struct EvolutionOptions {
     std::size_t finalists = 5;        // best individuals of the last generations also validated
     std::size_t jobs = 1;
     double sigma0 = 1.0;              // initial step size (the mean starts at 0: a still s-bot)
+    behaviours::Morphology targets = behaviours::Morphology::any;  // how the structures invite grips
 };
 
 struct GenerationStats {
@@ -97,7 +98,7 @@ inline EvolutionResult evolve(const EvolutionOptions& o,
     std::vector<PerceptronWeights> finalists;
     std::vector<ApproachConfig> configs(o.configurations);
     for (std::size_t g = 0; g < o.generations; ++g) {
-        for (std::size_t k = 0; k < o.configurations; ++k) configs[k] = make_config(training_config_id(o.seed, g, k));
+        for (std::size_t k = 0; k < o.configurations; ++k) configs[k] = make_config(training_config_id(o.seed, g, k), o.targets);
         const std::vector<Eigen::VectorXd>& xs = es.ask();
         std::vector<PerceptronWeights> candidates(xs.size());
         for (std::size_t i = 0; i < xs.size(); ++i) candidates[i] = to_weights(xs[i]);
@@ -123,7 +124,7 @@ inline EvolutionResult evolve(const EvolutionOptions& o,
     // the training and the held-out ones): the training fitness of a single generation is noisy.
     finalists.push_back(to_weights(es.mean()));
     std::vector<ApproachConfig> validation(o.validation);
-    for (std::size_t k = 0; k < o.validation; ++k) validation[k] = make_config(config_id(ConfigSet::validation, k));
+    for (std::size_t k = 0; k < o.validation; ++k) validation[k] = make_config(config_id(ConfigSet::validation, k), o.targets);
     const std::vector<double> v = mean_fitness(finalists, validation, o.jobs);
     std::size_t chosen = 0;
     for (std::size_t i = 1; i < v.size(); ++i)
@@ -142,9 +143,10 @@ struct SetSummary {
     double mean_fitness = 0.0;
 };
 
-inline SetSummary evaluate_set(const PerceptronWeights& weights, ConfigSet set, std::size_t count, std::size_t jobs) {
+inline SetSummary evaluate_set(const PerceptronWeights& weights, ConfigSet set, std::size_t count, std::size_t jobs,
+                               behaviours::Morphology targets = behaviours::Morphology::any) {
     std::vector<TrialResult> r(count);
-    parallel_for(count, jobs, [&](std::size_t k) { r[k] = run_trial(weights, make_config(config_id(set, k))); });
+    parallel_for(count, jobs, [&](std::size_t k) { r[k] = run_trial(weights, make_config(config_id(set, k), targets)); });
     SetSummary s;
     s.configurations = count;
     std::vector<double> times;

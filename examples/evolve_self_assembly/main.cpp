@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 
 #include "evolution.hpp"
+#include "swarmbot/linear_self_assembly_weights.hpp"
 #include "swarmbot/self_assembly_weights.hpp"
 #include "weights_header.hpp"
 
@@ -73,6 +74,12 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
     app.add_option("--jobs", o.jobs, "Threads (results do not depend on it)")->check(CLI::Range(1, 256))->capture_default_str();
+    std::string targets = "any";
+    app.add_option("--targets", targets,
+                   "How the red structures invite grips: any (all LEDs red: basic, preemptive) or linear (rear-lit "
+                   "chain ends: connected coordination; writes linear_self_assembly_weights)")
+        ->check(CLI::IsMember({"any", "linear"}))
+        ->capture_default_str();
     auto* out_opt = app.add_option("--output", output, "Write the evolved weights as a header (format of "
                                                        "include/swarmbot/self_assembly_weights.hpp)");
     auto* eval_opt = app.add_option("--evaluate", evaluate, "Evaluate the weights of this header instead of evolving")
@@ -92,21 +99,24 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return bad_argument(e.what());
     }
+    o.targets = targets == "linear" ? behaviours::Morphology::linear : behaviours::Morphology::any;
+    const std::string weights_name = targets == "linear" ? "linear_self_assembly_weights" : "self_assembly_weights";
 
     if (!eval_opt->empty() || !held_opt->empty()) {
-        PerceptronWeights w = self_assembly_weights;
+        PerceptronWeights w = o.targets == behaviours::Morphology::linear ? linear_self_assembly_weights : self_assembly_weights;
         if (!eval_opt->empty()) {
             std::ifstream in(evaluate);
             std::stringstream text;
             text << in.rdbuf();
             if (!in) return bad_argument("--evaluate: cannot read " + evaluate);
-            const auto parsed = parse_weights_header(text.str());
-            if (!parsed) return bad_argument("--evaluate: no 15 finite weights in 'PerceptronWeights self_assembly_weights{...}' in " + evaluate);
+            const auto parsed = parse_weights_header(text.str(), weights_name);
+            if (!parsed)
+                return bad_argument("--evaluate: no 15 finite weights in 'PerceptronWeights " + weights_name + "{...}' in " + evaluate);
             w = *parsed;
         } else if (!self_assembly_weights_evolved) {
             std::printf("note: the compiled-in weights are the zero placeholder (self_assembly_weights_evolved = false)\n");
         }
-        print_summary("held_out", evaluate_set(w, ConfigSet::held_out, held_out, o.jobs));
+        print_summary("held_out", evaluate_set(w, ConfigSet::held_out, held_out, o.jobs, o.targets));
         return 0;
     }
 
@@ -128,7 +138,7 @@ int main(int argc, char** argv) {
     std::printf("best_fitness %.6f validation_fitness %.6f\nweights", r.best_fitness, r.validation_fitness);
     for (float v : r.weights) std::printf(" %s", float_literal(v).c_str());
     std::printf("\n");
-    print_summary("held_out", evaluate_set(r.weights, ConfigSet::held_out, held_out, o.jobs));
+    print_summary("held_out", evaluate_set(r.weights, ConfigSet::held_out, held_out, o.jobs, o.targets));
 
     if (!output.empty()) {
         WeightsProvenance p;
@@ -139,6 +149,7 @@ int main(int argc, char** argv) {
         p.configurations = o.configurations;
         p.best_fitness = r.best_fitness;
         p.validation_fitness = r.validation_fitness;
+        p.name = weights_name;
         std::ofstream out(output, std::ios::trunc);
         out << weights_header(r.weights, p);
         out.close();

@@ -24,6 +24,9 @@ struct WeightsProvenance {
     std::size_t configurations = 0;
     double best_fitness = 0.0;
     double validation_fitness = 0.0;
+    // C++ name of the weights (and prefix of the provenance constants): self_assembly_weights
+    // (targets lit all round) or linear_self_assembly_weights (rear-lit chain ends).
+    std::string name = "self_assembly_weights";
 };
 
 inline std::string float_literal(float v) {
@@ -52,10 +55,10 @@ inline std::string weights_header(const PerceptronWeights& w, const WeightsProve
                   p.validation_fitness);
     h += line;
     h += "\n#include \"swarmbot/perceptron.hpp\"\n\nnamespace swarmbot {\n\n";
-    h += "inline constexpr bool self_assembly_weights_evolved = true;\n";
-    h += "inline constexpr unsigned long long self_assembly_weights_seed = " + std::to_string(p.seed) + "ull;\n";
-    h += "inline constexpr int self_assembly_weights_generations = " + std::to_string(p.generations) + ";\n";
-    h += "inline constexpr PerceptronWeights self_assembly_weights{\n";
+    h += "inline constexpr bool " + p.name + "_evolved = true;\n";
+    h += "inline constexpr unsigned long long " + p.name + "_seed = " + std::to_string(p.seed) + "ull;\n";
+    h += "inline constexpr int " + p.name + "_generations = " + std::to_string(p.generations) + ";\n";
+    h += "inline constexpr PerceptronWeights " + p.name + "{\n";
     h += "    // i1 (red front-left), i2 (red front-right), i3 (IR front-left), i4 (IR front-right), bias\n";
     for (std::size_t j = 0; j < perceptron_outputs; ++j) {
         h += "    ";
@@ -70,9 +73,10 @@ inline std::string weights_header(const PerceptronWeights& w, const WeightsProve
 }
 
 // The weights of a header written by weights_header() (or of the same shape): the 15 numbers
-// between the braces of `self_assembly_weights{ ... }`, comments skipped. nullopt if malformed.
-inline std::optional<PerceptronWeights> parse_weights_header(const std::string& text) {
-    const std::string key = "PerceptronWeights self_assembly_weights{";
+// between the braces of `NAME{ ... }`, comments skipped. nullopt if malformed.
+inline std::optional<PerceptronWeights> parse_weights_header(const std::string& text,
+                                                             const std::string& name = "self_assembly_weights") {
+    const std::string key = "PerceptronWeights " + name + "{";
     const std::size_t start = text.find(key);
     if (start == std::string::npos) return std::nullopt;
     std::size_t i = start + key.size();

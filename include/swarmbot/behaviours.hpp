@@ -16,6 +16,34 @@ namespace swarmbot::behaviours {
 
 inline void set_leds(ActuatorCommands& cmd, Colour c) { cmd.leds.fill(c); }
 
+// The red an assembled s-bot (Wait) or a seed (Assembly Seed) shows to invite grips.
+// Any shape: all LEDs red, as the seed text says. Linear (for strategies whose swarm-bot must be
+// a chain): once another s-bot has gripped it, it invites no more (dark, `gripped_by_another`);
+// an s-bot that grips another invites only at its rear (LEDs 3, 4, 5, opposite its own gripper)
+// so the next s-bot extends the chain instead of branching it, and, while `signal_grip`, shows
+// red at its gripper (LED 0) so the s-bot it holds sees a red LED on its ring and closes its
+// invitation; the seed, which grips nothing, invites all round.
+enum class Morphology : std::uint8_t { any, linear };
+
+inline void set_invitation_leds(ActuatorCommands& cmd, Morphology m, const Percepts& p, bool gripped_by_another,
+                                bool signal_grip = false) {
+    if (m == Morphology::any) {
+        set_leds(cmd, Colour::red);
+        return;
+    }
+    if (gripped_by_another) {
+        set_leds(cmd, Colour::off);
+        return;
+    }
+    if (!p.gripper.connected) {
+        set_leds(cmd, Colour::red);
+        return;
+    }
+    set_leds(cmd, Colour::off);
+    if (signal_grip) cmd.leds[0] = Colour::red;
+    for (std::size_t i = led_count / 2 - 1; i <= led_count / 2 + 1; ++i) cmd.leds[i] = Colour::red;
+}
+
 // LEDs within 90 degrees of `bearing` get `towards`, the others `away` (Rotate's signal).
 inline void set_led_halves(ActuatorCommands& cmd, float bearing, Colour towards, Colour away) {
     for (std::size_t i = 0; i < led_count; ++i) {

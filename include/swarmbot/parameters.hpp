@@ -26,6 +26,15 @@ struct Parameters {
     float close_distance = 0.08f;  // m; seed: "within 8cm of a red object" (camera distance to the LED)
     float front_sector = deg_to_rad(90.0f);  // front-left = (0, +90deg], front-right = [-90deg, 0)
     float neighbour_range = 0.20f;  // m; LEDs this near belong to s-bots of the same swarm-bot (axis estimate)
+    // m; an LED this near the centre sits on a ring touching ours: a gripping s-bot's LED 0 is
+    // one ring radius (58 mm) plus the grip gap (up to the mock's 30 mm reach) away.
+    float attached_led_range = 0.095f;
+    // While gripping, the held s-bot's own LEDs lie within this of the gripper axis (its ring
+    // subtends about 28 deg each side, and the grip tolerates 20 deg off the axis): they are not
+    // an s-bot gripping this one, which sits at least 60 deg round (bodies cannot overlap).
+    float held_ring_sector = deg_to_rad(50.0f);
+    // Linear morphology: ticks an s-bot that has just gripped shows red at its gripper (wait.hpp).
+    int grip_signal_ticks = 5;
     float gripped_led_range = 0.16f;  // m; a follower's gripped neighbour's LEDs are nearer than this...
     float gripped_led_sector = deg_to_rad(75.0f);  // ...and within this bearing of the gripper
     // Danger of toppling: inclination beyond which a lone s-bot retreats. It must lie above the

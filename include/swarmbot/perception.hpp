@@ -29,6 +29,8 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
     // ---- camera: closest blob of each colour, sectors, neighbours ----
     float sum_x = 0.0f, sum_y = 0.0f;
     int near_count = 0;
+    int shared_count = 0;
+    bool shared_left = false;
     const std::size_t count = s.camera.count < max_blobs ? s.camera.count : max_blobs;
     for (std::size_t i = 0; i < count; ++i) {
         const Blob& b = s.camera.blobs[i];
@@ -58,12 +60,22 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
             p.front_colour = b.colour;
             p.front_distance = b.distance;
         }
+        if (b.colour == Colour::red) {
+            const bool in_gripped_region = b.distance < params.gripped_led_range && std::fabs(bearing) <= params.gripped_led_sector;
+            const bool on_held_ring = s.gripper.connected && std::fabs(bearing) <= params.held_ring_sector;
+            if (b.distance < params.attached_led_range && !on_held_ring) p.red_attached = true;
+            if (s.gripper.connected && in_gripped_region) {
+                ++shared_count;
+                shared_left = bearing > 0.0f;
+            }
+        }
         if (b.distance < params.neighbour_range) {
             sum_x += b.distance * std::cos(bearing);
             sum_y += b.distance * std::sin(bearing);
             ++near_count;
         }
     }
+    p.gripped_ring_shared_left = shared_count == 1 && shared_left;
     for (ColourPercept* cp : {&p.red, &p.green, &p.blue}) cp->close = cp->seen && cp->distance < params.close_distance;
     if (near_count > 0 && (sum_x != 0.0f || sum_y != 0.0f)) {
         p.neighbours_seen = true;

@@ -54,6 +54,14 @@ struct Percepts {
     // The nearest LED of any colour within Parameters::grasp_max_bearing of the gripper axis:
     // what the gripper would close on.
     Colour front_colour = Colour::off;  // off when none
+    // A red LED within Parameters::attached_led_range of this s-bot's centre, not on the ring it
+    // holds (Parameters::held_ring_sector): an assembled s-bot touching its ring, i.e. (in Wait
+    // or Assembly Seed) one that has gripped it.
+    bool red_attached = false;
+    // While gripping: exactly one red LED where the held s-bot's LEDs are seen (gripped_led_*),
+    // on the left of the gripper axis. Once the held s-bot has gone dark (another s-bot gripped
+    // it), that is the grip signal of a second s-bot gripping it beside this one.
+    bool gripped_ring_shared_left = false;
     float front_distance = 0.0f;
 
     GripperReading gripper{};

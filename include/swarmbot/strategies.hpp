@@ -16,6 +16,8 @@
 #include "swarmbot/coordination/follower.hpp"
 #include "swarmbot/coordination/lead.hpp"
 #include "swarmbot/hsm/machine.hpp"
+#include "swarmbot/linear_self_assembly_weights.hpp"
+#include "swarmbot/self_assembly_weights.hpp"
 #include "swarmbot/states/aggregate.hpp"
 #include "swarmbot/states/anti_phototaxis.hpp"
 #include "swarmbot/states/assembly_seed.hpp"
@@ -46,7 +48,11 @@ using self_assembly_nodes =
 // After Wait: Figure 2's Connected Phototaxis.
 template <class X>
 struct ConnectedPhototaxisAfterWait {
+    static constexpr behaviours::Morphology morphology = behaviours::Morphology::any;  // whatever shape the s-bots grip into
+    // Self Assemble's perceptron, evolved against structures lit all round.
+    static constexpr const PerceptronWeights* assembly_weights = &self_assembly_weights;
     using after_wait = hsm::transitions<ConnectedPhototaxis<X, BaseRole>>;
+    using wait_transitions = after_wait;
     using nodes = hsm::type_list<hsm::leaf<ConnectedPhototaxis<X, BaseRole>>>;
     template <class Control>
     static void leave_wait(ControlContext&, Control& ctl) {
@@ -57,7 +63,15 @@ struct ConnectedPhototaxisAfterWait {
 // After Wait: the lead or the follower extension of Figure 9.
 template <class X>
 struct CoordinationAfterWait {
+    // The lead/follower protocol assumes a linear swarm-bot (the seed text: the s-bot a follower
+    // grips "is guaranteed to be closer to the lead s-bot in a linear morphology").
+    static constexpr behaviours::Morphology morphology = behaviours::Morphology::linear;
+    // Self Assemble's perceptron, evolved against rear-lit chain ends (evolve_self_assembly --targets linear).
+    static constexpr const PerceptronWeights* assembly_weights = &linear_self_assembly_weights;
     using after_wait = hsm::transitions<LeadResponsivePhototaxis<X>, FollowerResponsivePhototaxis<X>>;
+    // Wait may also hand back to Self Assemble: the linear-morphology repair (wait.hpp).
+    using wait_transitions =
+        hsm::transitions<LeadResponsivePhototaxis<X>, FollowerResponsivePhototaxis<X>, SelfAssemble<X>>;
     using nodes = hsm::type_list<
         hsm::composite<LeadSbot<X>, hsm::leaf<LeadResponsivePhototaxis<X>>, hsm::leaf<LeadAntiPhototaxis<X>>,
                        hsm::leaf<LeadRotate<X>>, hsm::leaf<ConnectedPhototaxis<X, LeadRole>>>,

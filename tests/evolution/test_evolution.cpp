@@ -7,6 +7,7 @@
 
 #include "approach_trial.hpp"
 #include "evolution.hpp"
+#include "swarmbot/linear_self_assembly_weights.hpp"
 #include "swarmbot/self_assembly_weights.hpp"
 #include "weights_header.hpp"
 
@@ -101,4 +102,29 @@ TEST_CASE("the committed weights grip in at least 90% of 100 held-out approach c
     const SetSummary s = evaluate_set(self_assembly_weights, ConfigSet::held_out, 100, 2);
     INFO("success rate " << s.success_rate << ", median time to grip " << s.median_time << " s");
     CHECK(s.success_rate >= 0.9);
+}
+
+TEST_CASE("the committed linear weights are evolved, and grip rear-lit chain ends in at least 90% of 100 held-out configurations",
+          "[evolution]") {
+    CHECK(linear_self_assembly_weights_evolved);
+    const SetSummary s = evaluate_set(linear_self_assembly_weights, ConfigSet::held_out, 100, 2, behaviours::Morphology::linear);
+    INFO("success rate " << s.success_rate << ", median time to grip " << s.median_time << " s");
+    CHECK(s.success_rate >= 0.9);
+    // The weights evolved for structures lit all round do markedly worse on rear-lit ones: the
+    // reason connected coordination has its own.
+    const SetSummary other = evaluate_set(self_assembly_weights, ConfigSet::held_out, 100, 2, behaviours::Morphology::linear);
+    CHECK(other.success_rate < s.success_rate);
+}
+
+TEST_CASE("a weights header round-trips under the linear name too", "[evolution]") {
+    PerceptronWeights w{};
+    for (std::size_t k = 0; k < w.size(); ++k) w[k] = 0.25f * static_cast<float>(k) - 1.0f;
+    WeightsProvenance p;
+    p.name = "linear_self_assembly_weights";
+    const std::string text = weights_header(w, p);
+    CHECK(text.find("inline constexpr PerceptronWeights linear_self_assembly_weights{") != std::string::npos);
+    const auto back = parse_weights_header(text, "linear_self_assembly_weights");
+    REQUIRE(back.has_value());
+    CHECK(*back == w);
+    CHECK_FALSE(parse_weights_header(text).has_value());  // not under the other name
 }

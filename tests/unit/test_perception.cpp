@@ -99,3 +99,47 @@ TEST_CASE("perception: malformed blobs are ignored, counts are capped") {
     CHECK_FALSE(p.red.seen);
     CHECK_FALSE(p.green.seen);
 }
+
+TEST_CASE("perception: a red LED on our ring is an s-bot gripping us, unless it is on the ring we hold") {
+    Parameters prm;
+    {
+        SensorSnapshot s{};
+        blob(s, Colour::red, 120, 0.07f);  // beside us, touching
+        CHECK(perceive(s, prm).red_attached);
+    }
+    {
+        SensorSnapshot s{};
+        blob(s, Colour::red, 120, 0.12f);  // a ring further away: not touching
+        CHECK_FALSE(perceive(s, prm).red_attached);
+    }
+    {
+        SensorSnapshot s{};
+        s.gripper.connected = true;
+        blob(s, Colour::red, 30, 0.07f);  // the held s-bot's own LED
+        CHECK_FALSE(perceive(s, prm).red_attached);
+        s.gripper.connected = false;  // not gripping: the same LED is someone touching us
+        CHECK(perceive(s, prm).red_attached);
+    }
+    {
+        SensorSnapshot s{};
+        blob(s, Colour::green, 120, 0.07f);  // green: an s-bot still assembling, not a grip
+        CHECK_FALSE(perceive(s, prm).red_attached);
+    }
+}
+
+TEST_CASE("perception: one red LED where the held s-bot is, on the left, is another s-bot gripping it beside us") {
+    Parameters prm;
+    SensorSnapshot s{};
+    s.gripper.connected = true;
+    blob(s, Colour::red, 25, 0.14f);
+    CHECK(perceive(s, prm).gripped_ring_shared_left);
+    SensorSnapshot right = s;
+    right.camera.blobs[0].bearing = deg_to_rad(-25.0f);
+    CHECK_FALSE(perceive(right, prm).gripped_ring_shared_left);
+    SensorSnapshot lit = s;  // the held s-bot still lit: several red LEDs there, no signal
+    blob(lit, Colour::red, -10, 0.07f);
+    CHECK_FALSE(perceive(lit, prm).gripped_ring_shared_left);
+    SensorSnapshot free = s;
+    free.gripper.connected = false;
+    CHECK_FALSE(perceive(free, prm).gripped_ring_shared_left);
+}

@@ -45,6 +45,13 @@ TEST_CASE("Wait: the s-bot that seeded continues as the lead, any other as a fol
     lead.start_in<Wait<C>>();
     follower.start_in<Wait<C>>();
     lead.percepts = follower.percepts = light_ahead();
+    follower.percepts.gripper.connected = true;
+    follower.percepts.red.gripped_seen = true;  // the s-bot it grips shows red: it has left Wait
+    // Linear morphology: Wait lasts the grip-signal ticks at least.
+    lead.step(lead.params.grip_signal_ticks);
+    follower.step(follower.params.grip_signal_ticks);
+    CHECK(lead.in<Wait<C>>());
+    CHECK(follower.in<Wait<C>>());
     lead.step();
     follower.step();
     CHECK(lead.in<LeadResponsive>());
@@ -237,4 +244,85 @@ TEST_CASE("Lead and follower Connected Phototaxis are blue, basic's is red") {
     STATIC_REQUIRE(ConnectedPhototaxis<C, LeadRole>::colour == Colour::blue);
     STATIC_REQUIRE(ConnectedPhototaxis<C, FollowerRole>::colour == Colour::blue);
     STATIC_REQUIRE(ConnectedPhototaxis<strategies::Basic, BaseRole>::colour == Colour::red);
+}
+
+// ---- linear morphology (our addition to Figure 2 for the lead/follower protocol) ----
+
+TEST_CASE("Linear morphology: the seed invites all round until gripped, then goes dark for good") {
+    StateHarness<C> h;
+    h.start_in<AssemblySeed<C>>();
+    h.percepts = light_ahead();
+    h.step();
+    CHECK(h.all_leds(Colour::red));
+    h.percepts.red_attached = true;  // a gripping s-bot's red gripper LED on its ring
+    h.step();
+    CHECK(h.all_leds(Colour::off));
+    h.percepts.red_attached = false;  // its grip signal ends: the seed stays closed
+    h.percepts.green.seen = true;     // another s-bot still assembling: the seed waits
+    h.step(40);
+    CHECK(h.in<Wait<C>>());
+    CHECK(h.all_leds(Colour::off));
+    CHECK(h.memory.gripped_by_another);
+}
+
+TEST_CASE("Linear morphology: an s-bot that grips invites only at its rear, signalling at its gripper at first") {
+    StateHarness<C> h;
+    h.start_in<Wait<C>>();
+    h.percepts = light_ahead();
+    h.percepts.gripper.connected = true;
+    h.percepts.green.seen = true;  // someone still assembling: stay
+    h.step();
+    const std::array<Colour, led_count> signalling{Colour::red, Colour::off, Colour::off, Colour::red,
+                                                   Colour::red, Colour::red, Colour::off, Colour::off};
+    CHECK(h.command.leds == signalling);
+    h.step(h.params.grip_signal_ticks);
+    const std::array<Colour, led_count> rear{Colour::off, Colour::off, Colour::off, Colour::red,
+                                             Colour::red, Colour::red, Colour::off, Colour::off};
+    CHECK(h.command.leds == rear);
+    CHECK(h.in<Wait<C>>());
+}
+
+TEST_CASE("Basic keeps the seed text's red all round in Assembly Seed and Wait, gripped or not") {
+    using B = strategies::Basic;
+    StateHarness<B> h;
+    h.start_in<Wait<B>>();
+    h.percepts = light_ahead();
+    h.percepts.gripper.connected = true;
+    h.percepts.red_attached = true;
+    h.percepts.green.seen = true;
+    h.step();
+    CHECK(h.all_leds(Colour::red));
+    static_assert(B::morphology == behaviours::Morphology::any);
+    static_assert(C::morphology == behaviours::Morphology::linear);
+}
+
+TEST_CASE("Linear morphology: a follower waits until the s-bot it grips has left Wait") {
+    StateHarness<C> h;
+    h.start_in<Wait<C>>();
+    h.percepts = light_ahead();
+    h.percepts.gripper.connected = true;  // no green anywhere, but the held s-bot is dark
+    h.step(20);
+    CHECK(h.in<Wait<C>>());
+    h.percepts.red.seen = h.percepts.red.gripped_seen = true;  // it lights red: it moves on
+    h.step();
+    CHECK(h.in<FollowerResponsive>());
+}
+
+TEST_CASE("Linear morphology: of two s-bots gripping the same s-bot, the one seeing the other on its left lets go") {
+    StateHarness<C> left_one, right_one;
+    for (StateHarness<C>* h : {&left_one, &right_one}) {
+        h->start_in<Wait<C>>();
+        h->percepts = light_ahead();
+        h->percepts.gripper.connected = true;
+        h->percepts.green.seen = true;
+    }
+    left_one.percepts.gripped_ring_shared_left = true;  // the other's gripper LED on its left
+    left_one.step();
+    right_one.step();
+    CHECK(left_one.in<Wait<C>>());  // one tick could be noise
+    left_one.step();
+    right_one.step(10);
+    CHECK(left_one.in<SelfAssemble<C>>());
+    CHECK(left_one.command.gripper == GripperCommand::open);
+    CHECK(right_one.in<Wait<C>>());
 }

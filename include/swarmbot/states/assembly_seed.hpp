@@ -29,12 +29,14 @@ struct AssemblySeed {
     void enter(ControlContext& c, Control&) {
         entered_at = c.tick;
         c.memory.seeded = false;
+        c.memory.gripped_by_another = false;
     }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Parameters& prm = c.params;
-        behaviours::set_leds(c.command, Colour::red);
+        if (c.percepts.red_attached) c.memory.gripped_by_another = true;
+        behaviours::set_invitation_leds(c.command, X::morphology, c.percepts, c.memory.gripped_by_another);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
         const float elapsed = c.seconds_since(entered_at);

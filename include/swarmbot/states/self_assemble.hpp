@@ -28,12 +28,13 @@ struct SelfAssemble {
 
     int closing_ticks = -1;  // >= 0 while waiting for the gripper to report after a close
     int failed_grips = 0;    // for tests and logs
-    const PerceptronWeights* weights = &self_assembly_weights;  // evolution swaps candidates in
+    const PerceptronWeights* weights = X::assembly_weights;  // the strategy's; evolution swaps candidates in
 
     template <class Control>
     void enter(ControlContext& c, Control&) {
         closing_ticks = -1;
         c.command.gripper = GripperCommand::open;
+        c.memory.gripped_by_another = false;
     }
 
     template <class Control>

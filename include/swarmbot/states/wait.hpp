@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+
 #include "swarmbot/behaviours.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/hsm/machine.hpp"
@@ -10,17 +12,50 @@ namespace swarmbot {
 // Stationary while any green object is seen; as soon as none is, control passes to what the
 // strategy puts after Wait: Connected Phototaxis (basic, preemptive), or Responsive
 // Phototaxis of the lead or follower extension (connected coordination).
+//
+// Linear morphology (connected coordination; our addition to Figure 2, see behaviours.hpp):
+// two s-bots that grip the same s-bot in the same moment would make a branched swarm-bot. For
+// the first Parameters::grip_signal_ticks of Wait each shows red at its gripper; an s-bot that
+// sees such a red LED on the ring it holds, on its left, for two ticks running lets go and
+// assembles again (Self Assemble), now to the rear of the other. Exactly one of the two sees
+// the other on its left, so exactly one lets go.
 template <class X>
 struct Wait {
     static constexpr const char* name = "Wait";
-    using transitions = typename X::after_wait;
+    using transitions = typename X::wait_transitions;
+
+    std::uint64_t entered_at = 0;
+    int shared_ticks = 0;
+
+    template <class Control>
+    void enter(ControlContext& c, Control&) {
+        entered_at = c.tick;
+        shared_ticks = 0;
+    }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
-        behaviours::set_leds(c.command, Colour::red);
+        const Percepts& p = c.percepts;
+        if (p.red_attached) c.memory.gripped_by_another = true;
+        const bool signal_grip = c.tick - entered_at < static_cast<std::uint64_t>(c.params.grip_signal_ticks);
+        behaviours::set_invitation_leds(c.command, X::morphology, p, c.memory.gripped_by_another, signal_grip);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
-        if (!c.percepts.green.seen) X::leave_wait(c, ctl);
+        if constexpr (X::morphology == behaviours::Morphology::linear) {
+            shared_ticks = (p.gripper.connected && p.gripped_ring_shared_left) ? shared_ticks + 1 : 0;
+            if (shared_ticks >= 2) {
+                ctl.template transit<SelfAssemble<X>>();
+                return;
+            }
+        }
+        // Linear morphology: stay long enough for the grip signals to be seen, and, gripping,
+        // until the s-bot held has left Wait (it shows red again: it went dark in Wait once
+        // gripped), so a swarm-bot sets off from the lead down the chain and no follower drags
+        // a lead that still waits for an s-bot assembling out of the follower's sight.
+        const bool linear = X::morphology == behaviours::Morphology::linear;
+        const bool held_moves_on = !p.gripper.connected || p.red.gripped_seen;
+        const bool settled = !linear || (!signal_grip && held_moves_on);
+        if (settled && !p.green.seen) X::leave_wait(c, ctl);
     }
 };
 
