@@ -135,3 +135,48 @@ TEST_CASE("gripper failures make a close fail, seeded", "[mock][gripper][faults]
     CHECK_FALSE(w.robot(0).connected);
     CHECK(w.robot(0).aperture == 0.0);
 }
+
+TEST_CASE("a robot cannot grip the robot that grips it", "[mock][gripper]") {
+    // Robots 0 and 1 face each other, each ring between the other's jaws.
+    World w = make_world(bare_params(2));
+    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE_FALSE(w.set_pose(1, 1.126, 1.0, pi_d, 0.0).has_value());
+    CHECK(read(w, 0).gripper.object_between_jaws);
+    CHECK(read(w, 1).gripper.object_between_jaws);
+    drive(w, 1, 0, 0, 0, GripperCommand::close);
+    w.step();
+    REQUIRE(w.robot(1).grips == 0);
+    // Robot 1's gripper holds robot 0's ring where robot 0's jaws would have to close on robot
+    // 1's ring: robot 0's close grips nothing.
+    drive(w, 0, 0, 0, 0, GripperCommand::close);
+    w.step();
+    CHECK(w.robot(0).gripper_closed);
+    CHECK_FALSE(w.robot(0).connected);
+    CHECK(w.robot(0).grips == -1);
+    CHECK(w.robot(0).aperture == 0.0);
+    CHECK(w.robot(1).grips == 0);
+    CHECK(w.robot(0).swarmbot_size == 2);
+    // Both closing in the same step: the first in index order grips, the other closes empty.
+    World both = make_world(bare_params(2));
+    REQUIRE_FALSE(both.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE_FALSE(both.set_pose(1, 1.126, 1.0, pi_d, 0.0).has_value());
+    drive(both, 0, 0, 0, 0, GripperCommand::close);
+    drive(both, 1, 0, 0, 0, GripperCommand::close);
+    both.step();
+    CHECK(both.robot(0).grips == 1);
+    CHECK(both.robot(1).grips == -1);
+    CHECK(both.robot(1).gripper_closed);
+    CHECK(both.robot(1).aperture == 0.0);
+}
+
+TEST_CASE("the connect hook refuses a mutual grip, with or without force", "[mock][gripper]") {
+    World w = make_world(bare_params(2));
+    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE_FALSE(w.set_pose(1, 1.126, 1.0, pi_d, 0.0).has_value());
+    REQUIRE_FALSE(w.connect(1, 0).has_value());
+    CHECK(w.connect(0, 1).has_value());
+    CHECK(w.connect(0, 1, true).has_value());
+    CHECK_FALSE(w.robot(0).connected);
+    CHECK(w.robot(0).x == 1.0);  // a refused forced connection moves nothing
+    CHECK(w.robot(0).y == 1.0);
+}

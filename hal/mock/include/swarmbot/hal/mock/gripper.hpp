@@ -7,9 +7,12 @@
 // level-triggered and applied at the start of World::step, in robot index order:
 //   close: if the gripper is open, it closes. If a ring is between the jaws (the nearest one
 //          if several), the robot grips it (aperture 0.30, connected) and the two bodies become
-//          one rigid swarm-bot, unless the fault gripper_failure_probability strikes or the
-//          other robot has toppled, in which case it closes empty (aperture 0). A closed
-//          gripper must be opened before it can grip again.
+//          one rigid swarm-bot, unless the fault gripper_failure_probability strikes, the other
+//          robot has toppled, or the other robot already grips this one, in which case it closes
+//          empty (aperture 0). A closed gripper must be opened before it can grip again.
+//          No mutual grips: if B grips A, B's gripper sits in front of B's ring, holding A's
+//          ring just where A's jaws would have to close on B's ring, so A cannot grip B (when
+//          both close in the same step, the first in index order grips, the other closes empty).
 //   open:  opens; if it was gripping, that grip (and only that one) is released.
 //   hold:  nothing changes; a connection persists until its gripper is opened.
 // A toppled robot's gripper no longer acts.
@@ -83,7 +86,8 @@ inline bool apply_gripper_command(WorldState& w, std::size_t i) {
             if (r.gripper_closed) return false;
             r.gripper_closed = true;
             const std::int32_t j = robot_in_jaws(w, i);
-            bool grip = j >= 0 && !w.robots[static_cast<std::size_t>(j)].toppled;
+            bool grip = j >= 0 && !w.robots[static_cast<std::size_t>(j)].toppled &&
+                        w.robots[static_cast<std::size_t>(j)].grips != static_cast<std::int32_t>(i);
             if (grip && w.params.faults.gripper_failure_probability > 0.0)
                 grip = !w.rng.chance(static_cast<float>(w.params.faults.gripper_failure_probability));
             r.grips = grip ? j : -1;

@@ -205,16 +205,19 @@ public:
         return std::nullopt;
     }
 
-    // Connect robot a's gripper to robot b's ring. Without force, succeeds only when b's ring is
-    // between a's jaws (gripper.hpp) and a's gripper is not already gripping. With force, robot
-    // a (which must be alone: in no swarm-bot) is first moved, keeping its heading, so that its
-    // gripper faces b's centre at ring gap sbot.grip_gap: a = b - (2 radius + grip_gap) * heading.
+    // Connect robot a's gripper to robot b's ring. Refused when b grips a (no mutual grips,
+    // gripper.hpp). Without force, succeeds only when b's ring is between a's jaws (gripper.hpp)
+    // and a's gripper is not already gripping. With force, robot a (which must be alone: in no
+    // swarm-bot) is first moved, keeping its heading, so that its gripper faces b's centre at
+    // ring gap sbot.grip_gap: a = b - (2 radius + grip_gap) * heading.
     HookResult connect(std::size_t a, std::size_t b, bool force = false) {
         WorldState& w = *s_;
         if (a >= w.size() || b >= w.size()) return WorldError{"robot", "no robot with this index"};
         if (a == b) return WorldError{"robot", "cannot grip itself"};
         if (w.robots[a].grips >= 0) return WorldError{"robot", "is already gripping"};
         if (w.robots[a].toppled || w.robots[b].toppled) return WorldError{"robot", "has toppled"};
+        if (w.robots[b].grips == static_cast<std::int32_t>(a))
+            return WorldError{"robot", "the other robot grips this one; mutual grips are impossible"};
         w.ensure_grid();
         if (force) {
             if (w.body_size(w.body_of[a]) > 1) return WorldError{"robot", "belongs to a swarm-bot; cannot be moved"};
