@@ -4,7 +4,9 @@
 // over the whole arena. Each tick every robot reads its full snapshot (proximity, camera with all
 // 8 LEDs lit, accelerometer, gripper), computes a trivial random-walk command and writes it; then
 // the world steps. A robot-step is one robot for one 100 ms tick, sensors included.
-// Prints one line per size: robots=N robot_steps_per_s=X
+// Prints one line per size: robots=N robot_steps_per_s=X; with --print-hash also the world's
+// trajectory_hash and a checksum of what the robots sensed, so that an optimisation of the mock
+// can be checked to leave every trajectory bit-identical (same --robot-steps, same seed).
 // Time is the process's CPU time (one thread: the cost on one core, unaffected by other
 // processes competing for the machine), measured after a warm-up of a tenth of the ticks.
 
@@ -26,10 +28,11 @@ using namespace swarmbot::mock;
 
 void usage(std::FILE* f) {
     std::fprintf(f,
-                 "usage: bench_mock [--robot-steps N] [--seed S] [--sizes a,b,...]\n"
+                 "usage: bench_mock [--robot-steps N] [--seed S] [--sizes a,b,...] [--print-hash]\n"
                  "  --robot-steps N  robot-steps measured per swarm size (default 300000)\n"
                  "  --seed S         world and random-walk seed (default 1)\n"
                  "  --sizes LIST     comma-separated swarm sizes (default 3,30,300,3000)\n"
+                 "  --print-hash     also print each run's trajectory_hash and sensor checksum\n"
                  "Prints: robots=N robot_steps_per_s=X per size (per second of CPU time, one core).\n"
                  "Worlds have about 4 robots per m^2; every robot reads all sensors each tick.\n");
 }
@@ -55,7 +58,10 @@ int bad_argument(const char* name, const char* why) {
 }
 
 // Returns robot-steps per second, or a negative value if the world could not be made.
-double run(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, std::uint64_t& hash_out) {
+// With `sense`, every blob and proximity reading is folded into sensed_out (off when timing only,
+// so the figure measures the same work as without the option).
+double run(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, bool sense, std::uint64_t& hash_out,
+           std::uint64_t& sensed_out) {
     WorldParams p;
     const double side = std::sqrt(static_cast<double>(robots) / 4.0);  // 4 robots per m^2
     p.arena_length = side < 0.8 ? 0.8 : side;
@@ -81,10 +87,19 @@ double run(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, st
     const std::uint64_t ticks = robot_steps / robots + 1;
     const std::uint64_t warmup = ticks / 10 + 1;
     double checksum = 0.0;
+    std::uint64_t sensed = 0;
     auto tick_all = [&] {
         for (std::size_t i = 0; i < robots; ++i) {
             w.hal(i).read(snap);
             checksum += snap.camera.count + snap.proximity[0];
+            for (std::size_t k = 0; sense && k < snap.camera.count; ++k) {
+                std::uint32_t b = 0, d = 0;
+                std::memcpy(&b, &snap.camera.blobs[k].bearing, sizeof b);
+                std::memcpy(&d, &snap.camera.blobs[k].distance, sizeof d);
+                sensed = (sensed ^ b ^ (static_cast<std::uint64_t>(d) << 32)) * 0x100000001b3ull;
+            }
+            if (sense)
+                for (std::uint16_t v : snap.proximity) sensed = (sensed ^ v) * 0x100000001b3ull;
             // Random walk: keep going, occasionally pick new track speeds; back off when close.
             if (walk.chance(0.05f) || snap.proximity[0] > 1000) {
                 cmd[i].left_track_speed = walk.uniform(-0.15f, 0.15f);
@@ -98,7 +113,8 @@ double run(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, st
     const double t0 = cpu_seconds();
     for (std::uint64_t t = 0; t < ticks; ++t) tick_all();
     const double t1 = cpu_seconds();
-    hash_out = w.trajectory_hash() ^ static_cast<std::uint64_t>(checksum);
+    hash_out = w.trajectory_hash();
+    sensed_out = sensed ^ static_cast<std::uint64_t>(checksum);
     const double seconds = t1 - t0;
     return static_cast<double>(ticks * robots) / seconds;
 }
@@ -108,11 +124,16 @@ double run(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, st
 int main(int argc, char** argv) {
     std::uint64_t robot_steps = 300000, seed = 1;
     std::vector<std::size_t> sizes{3, 30, 300, 3000};
+    bool print_hash = false;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
         if (arg == "--help" || arg == "-h") {
             usage(stdout);
             return 0;
+        }
+        if (arg == "--print-hash") {
+            print_hash = true;
+            continue;
         }
         if (arg == "--robot-steps" || arg == "--seed" || arg == "--sizes") {
             if (a + 1 >= argc) return bad_argument(arg.c_str(), "missing value");
@@ -142,10 +163,14 @@ int main(int argc, char** argv) {
         return bad_argument(arg.c_str(), "unknown option (see --help)");
     }
     for (std::size_t n : sizes) {
-        std::uint64_t hash = 0;
-        const double rate = run(n, robot_steps, seed, hash);
+        std::uint64_t hash = 0, sensed = 0;
+        const double rate = run(n, robot_steps, seed, print_hash, hash, sensed);
         if (rate < 0.0) return 1;
-        std::printf("robots=%zu robot_steps_per_s=%.0f\n", n, rate);
+        if (print_hash)
+            std::printf("robots=%zu robot_steps_per_s=%.0f trajectory_hash=%016llx sensed=%016llx\n", n, rate,
+                        static_cast<unsigned long long>(hash), static_cast<unsigned long long>(sensed));
+        else
+            std::printf("robots=%zu robot_steps_per_s=%.0f\n", n, rate);
         std::fflush(stdout);
     }
     return 0;
