@@ -55,6 +55,13 @@ int run(const Options& o) {
     }
     std::fprintf(stderr, "sbot_firmware: robot %llu, strategy %s, seed %llu, on %s%s\n", static_cast<unsigned long long>(o.robot),
                  o.strategy.c_str(), static_cast<unsigned long long>(o.seed), o.can.c_str(), o.lockstep ? " (lockstep)" : "");
+    if (o.lockstep) {
+        // The first tick waits for the boards: ticking on the silence before the emulator runs
+        // would safe-stop the machine and the run would no longer be the in-process one. Until
+        // then, announce this host (the emulator starts a trial when every robot did).
+        std::fprintf(stderr, "sbot_firmware: waiting for the boards' first tick\n");
+        while (!stop_requested && !hal.await_boards(200)) hal.announce();
+    }
     timespec next{};
     ::clock_gettime(CLOCK_MONOTONIC, &next);
     HalStatus last = HalStatus::good();

@@ -24,3 +24,24 @@ endif()
 add_test(NAME hil_socketcan COMMAND ${SWARMBOT_UML_RUN} --vcan 2 --timeout 200 -- ${hil_env} $<TARGET_FILE:hil_can> ${hil_filter})
 # Natively the tests share the host's vcan0/vcan1: never run two at once.
 set_tests_properties(hil_socketcan PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK swarmbot_vcan)
+
+# HIL 3, 2 (with the emulator) and 4 (the emulator killed): one boot with vcan0..vcan2, three
+# firmware processes and the board emulator. HIL 3's trials: a 30 deg hill met straight on, basic
+# and connected coordination, seeds whose trials end (success or topple) well within the time
+# limit; each over CAN must give the in-process record.
+if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(hil_emulator hil_emulator.cpp)
+  target_link_libraries(hil_emulator PRIVATE swarmbot_catch_main swarmbot::hal_socketcan nlohmann_json::nlohmann_json)
+  swarmbot_warnings(hil_emulator)
+  set_target_properties(hil_emulator PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
+  add_dependencies(hil_emulator sbot_firmware sbot_board_emulator hill_crossing)
+  add_test(NAME hil_emulator
+           COMMAND ${SWARMBOT_UML_RUN} --vcan 3 --timeout 200 --
+                   env SWARMBOT_FIRMWARE=$<TARGET_FILE:sbot_firmware> SWARMBOT_EMULATOR=$<TARGET_FILE:sbot_board_emulator>
+                       SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing>
+                       SWARMBOT_CHECK_DBC=${PROJECT_SOURCE_DIR}/tests/socketcan/check_dbc.py SWARMBOT_DBC=${SWARMBOT_SBOT_DBC}
+                       SWARMBOT_HIL3_RUNS=basic:2,coordination:1 SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
+                   $<TARGET_FILE:hil_emulator>)
+  set_tests_properties(hil_emulator PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK swarmbot_vcan)
+endif()

@@ -7,8 +7,8 @@ swarmbot_warnings(can_tool)
 set_target_properties(can_tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
 
 swarmbot_catch_test(test_socketcan LABEL unit
-  SOURCES test_codec.cpp test_can_error.cpp test_snapshot_assembler.cpp test_socketcan_hal.cpp
-  LIBS swarmbot::hal_socketcan)
+  SOURCES test_codec.cpp test_can_error.cpp test_snapshot_assembler.cpp test_socketcan_hal.cpp test_resolution.cpp
+  LIBS swarmbot::hal_socketcan swarmbot::hal_mock)
 target_include_directories(test_socketcan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The committed DBC is exactly what the table generates (regenerate: can_tool dbc > sbot.dbc).

@@ -121,7 +121,7 @@ def check_frames(db, frames):
     print(f"frames: {n} codec frames decoded by canmatrix to the codec's values")
 
 
-def check_candump(db, path):
+def check_candump(db, path, required=()):
     counts = {}
     n = 0
     with open(path) as log:
@@ -150,6 +150,9 @@ def check_candump(db, path):
             n += 1
     if n == 0:
         fail(f"{path}: no frames")
+    for name in required:
+        if name not in counts:
+            fail(f"{path}: no {name} frame in the log")
     print(f"candump: {n} frames decoded with sbot.dbc: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
 
 
@@ -158,6 +161,7 @@ def main():
     ap.add_argument("--dbc", required=True)
     ap.add_argument("--tool")
     ap.add_argument("--candump")
+    ap.add_argument("--require", default="", help="with --candump: comma-separated message names the log must hold")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--ticks", type=int, default=50)
     args = ap.parse_args()
@@ -171,7 +175,7 @@ def main():
         frames = json.loads(subprocess.run([args.tool, "frames", str(args.seed), str(args.ticks)], check=True, capture_output=True, text=True).stdout)
         check_frames(db, frames["frames"])
     if args.candump:
-        check_candump(db, args.candump)
+        check_candump(db, args.candump, [m for m in args.require.split(",") if m])
     if failures:
         print(f"{len(failures)} mismatch(es)")
         return 1

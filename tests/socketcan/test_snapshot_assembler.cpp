@@ -230,3 +230,29 @@ TEST_CASE("a tick is complete when every board's status of that tick arrived", "
     a.advance();
     CHECK_FALSE(a.tick_complete());
 }
+
+TEST_CASE("a tick whose statuses straddle two read cycles still completes; a newer tick restarts the count", "[assembler]") {
+    SnapshotAssembler a;
+    SensorFrames f{};
+    const std::size_t n = frames_of(sample(10, 0), 9, f);
+    std::size_t half = n / 2;
+    for (std::size_t i = 0; i < half; ++i) a.feed(f[i]);
+    CHECK_FALSE(a.tick_complete());
+    a.advance();  // a lockstep read timed out midway through tick 9
+    for (std::size_t i = half; i < n; ++i) a.feed(f[i]);
+    CHECK(a.tick_complete());
+    a.advance();  // consumed
+    CHECK_FALSE(a.tick_complete());
+
+    // Part of tick 10, then the whole of tick 11: only tick 11 completes, on its own statuses.
+    SensorFrames g{};
+    const std::size_t m = frames_of(sample(10, 0), 10, g);
+    for (std::size_t i = 0; i < m / 2; ++i) a.feed(g[i]);
+    SensorFrames h{};
+    const std::size_t k = frames_of(sample(10, 0), 11, h);
+    for (std::size_t i = 0; i + 1 < k; ++i) a.feed(h[i]);
+    CHECK_FALSE(a.tick_complete());  // tick 11's camera status is still missing
+    a.feed(h[k - 1]);
+    CHECK(a.tick_complete());
+    CHECK(a.board_tick(Device::traction) == 11);
+}

@@ -66,6 +66,8 @@ struct ReplayLog {
 // in-process) and sbot_board_emulator (controllers on the CAN bus) both create the world, and
 // after every World::step() call observe(); finish() gives the record. Same world, same steps:
 // same record, whoever drives it.
+// A trial's robots read and command at the s-bot boards' resolution (MockHAL::Resolution::boards),
+// in-process as over CAN, so that both give the same record.
 class TrialTracker {
 public:
     explicit TrialTracker(const TrialSpec& spec)
@@ -151,6 +153,7 @@ TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Param
     std::vector<std::unique_ptr<C>> controllers;
     controllers.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
+        world.hal(i).set_resolution(mock::MockHAL::Resolution::boards);  // what the boards deliver over CAN
         controllers.push_back(std::make_unique<C>(world.hal(i), controller_seed(spec.seed, i), params));
         controllers.back()->start();
     }

@@ -8,6 +8,13 @@
 // it is now (every age 0, camera complete, light visible); write() stores the commands that the
 // next World::step() applies. A command with a non-finite speed is refused: the robot is put in
 // the safe state and write() reports a device_error fault for the device concerned.
+// Resolution: the s-bot's boards measure and obey in fixed steps (swarmbot/signal_resolution.hpp,
+// the scalings of the CAN protocol). With Resolution::boards, read() delivers every reading at
+// that resolution and write() stores the commands as the boards would obey them, through the
+// same functions the CAN codec packs and unpacks with: a controller sees the same values, bit
+// for bit, here and over CAN against the board emulator, which serves this same view of the
+// world. The experiment's trials and the emulator use it; the default, Resolution::exact, gives
+// the model's own values (what the mock's physics tests check).
 // Sensor noise uses a per-robot generator seeded from the world seed and the robot index, so
 // results do not depend on the order in which robots read.
 
@@ -17,6 +24,7 @@
 
 #include "swarmbot/hal.hpp"
 #include "swarmbot/random.hpp"
+#include "swarmbot/signal_resolution.hpp"
 #include "swarmbot/hal/mock/accelerometer_sensor.hpp"
 #include "swarmbot/hal/mock/camera_sensor.hpp"
 #include "swarmbot/hal/mock/gripper.hpp"
@@ -67,6 +75,7 @@ public:
         snapshot.left_track_speed = r.measured_left;
         snapshot.right_track_speed = r.measured_right;
         snapshot.age.fill(0.0f);
+        if (resolution_ == Resolution::boards) resolution::quantise_sensors(snapshot);
         return remember(HalStatus::good());
     }
 
@@ -80,9 +89,13 @@ public:
             command_safe_state();
             return remember(HalStatus::failed(HalError::device_error, Device::turret));
         }
-        world_->commands[index_] = commands;
+        world_->commands[index_] = resolution_ == Resolution::boards ? resolution::quantise_commands(commands) : commands;
         return remember(HalStatus::good());
     }
+
+    enum class Resolution : std::uint8_t { exact, boards };
+    void set_resolution(Resolution r) { resolution_ = r; }
+    Resolution resolution() const { return resolution_; }
 
     HalStatus status() const { return status_; }
     Lifecycle lifecycle() const { return lifecycle_; }
@@ -104,6 +117,7 @@ private:
     std::size_t index_ = 0;
     Random noise_{};
     Lifecycle lifecycle_ = Lifecycle::unconfigured;
+    Resolution resolution_ = Resolution::exact;
     HalStatus status_{};
 };
 

@@ -142,6 +142,71 @@ public:
     // Sends one frame (error frames too, for fault injection). ENOBUFS: bounded retry.
     CanError send(const Frame& f) {
         if (fd_ < 0) return CanError::of(CanErrorKind::interface_down, EBADF);
+        const can_frame raw = to_raw(f);
+        const int fd = fd_;
+        CanError e = send_raw(fd, raw);
+        // A socket keeps an ENETDOWN from an earlier down event pending and reports it on
+        // its next send even when the interface is up again: then the send is repeated once.
+        if (e.kind == CanErrorKind::interface_down && e.sys_errno == ENETDOWN && interface_up()) e = send_raw(fd, raw);
+        return e;
+    }
+
+    // Sends frames in order with as few system calls as the kernel allows (sendmmsg), with the
+    // bounded ENOBUFS retry of send() (the count restarts whenever frames got through). Stops
+    // at the first error; `sent` (if given) tells how many frames went out.
+    CanError send_all(std::span<const Frame> frames, std::size_t* sent = nullptr) {
+        if (sent) *sent = 0;
+        if (fd_ < 0) return CanError::of(CanErrorKind::interface_down, EBADF);
+        constexpr std::size_t batch = 64;
+        std::array<can_frame, batch> raw{};
+        std::array<iovec, batch> iov{};
+        std::array<mmsghdr, batch> msgs{};
+        std::size_t done = 0;
+        while (done < frames.size()) {
+            const std::size_t n = frames.size() - done < batch ? frames.size() - done : batch;
+            for (std::size_t i = 0; i < n; ++i) {
+                raw[i] = to_raw(frames[done + i]);
+                iov[i] = iovec{&raw[i], sizeof(can_frame)};
+                msgs[i] = mmsghdr{};
+                msgs[i].msg_hdr.msg_iov = &iov[i];
+                msgs[i].msg_hdr.msg_iovlen = 1;
+            }
+            std::size_t k = 0;
+            int attempts = 0;
+            bool retried_down = false;
+            while (k < n) {
+                const int r = ::sendmmsg(fd_, msgs.data() + k, static_cast<unsigned>(n - k), MSG_DONTWAIT);
+                if (r > 0) {
+                    k += static_cast<std::size_t>(r);
+                    attempts = 0;
+                    if (sent) *sent = done + k;
+                    continue;
+                }
+                const int err = r < 0 ? errno : EAGAIN;
+                if (err == EINTR) continue;
+                // As in send(): an ENETDOWN left pending from an earlier down event, with the
+                // interface up again, is answered by repeating the send once.
+                if (err == ENETDOWN && !retried_down && interface_up()) {
+                    retried_down = true;
+                    continue;
+                }
+                if (err != ENOBUFS && err != EAGAIN) return CanError::of(errno_kind(err), err);
+                if (attempts++ >= enobufs_retries) return CanError::of(CanErrorKind::tx_queue_full, err);
+                pollfd p{fd_, POLLOUT, 0};
+                ::poll(&p, 1, enobufs_wait_ms);
+            }
+            done += n;
+        }
+        return {};
+    }
+
+    // Waits up to `timeout_ms` (0: do not wait) for one frame.
+    RxResult receive(Frame& out, int timeout_ms) {
+        return receive_impl(out, timeout_ms);
+    }
+
+private:
+    static can_frame to_raw(const Frame& f) {
         can_frame raw{};
         if (f.error) {
             raw.can_id = (f.id & CAN_ERR_MASK) | CAN_ERR_FLAG;
@@ -152,20 +217,9 @@ public:
         }
         raw.len = f.len > max_frame_len ? max_frame_len : f.len;
         std::memcpy(raw.data, f.data.data(), max_frame_len);
-        const int fd = fd_;
-        CanError e = send_raw(fd, raw);
-        // A socket keeps an ENETDOWN from an earlier down event pending and reports it on
-        // its next send even when the interface is up again: then the send is repeated once.
-        if (e.kind == CanErrorKind::interface_down && e.sys_errno == ENETDOWN && interface_up()) e = send_raw(fd, raw);
-        return e;
+        return raw;
     }
 
-    // Waits up to `timeout_ms` (0: do not wait) for one frame.
-    RxResult receive(Frame& out, int timeout_ms) {
-        return receive_impl(out, timeout_ms);
-    }
-
-private:
     static CanError send_raw(int fd, const can_frame& raw) {
         return send_with_retry(
             [fd, &raw]() -> int {
@@ -182,16 +236,27 @@ private:
 
     RxResult receive_impl(Frame& out, int timeout_ms) {
         if (fd_ < 0) return {RxKind::failure, CanError::of(CanErrorKind::interface_down, EBADF)};
-        pollfd p{fd_, POLLIN, 0};
-        int r;
-        do r = ::poll(&p, 1, timeout_ms);
-        while (r < 0 && errno == EINTR);
-        if (r < 0) return {RxKind::failure, CanError::of(CanErrorKind::io_error, errno)};
-        if (r == 0) return {RxKind::timeout, CanError::of(CanErrorKind::timeout)};
         can_frame raw{};
-        ssize_t n;
-        do n = ::recv(fd_, &raw, sizeof raw, MSG_DONTWAIT);
-        while (n < 0 && errno == EINTR);
+        auto recv_now = [&] {
+            ssize_t r;
+            do r = ::recv(fd_, &raw, sizeof raw, MSG_DONTWAIT);
+            while (r < 0 && errno == EINTR);
+            return r;
+        };
+        // A queued frame is read at once: one system call per frame while a tick's frames
+        // arrive, a poll only when the queue is empty.
+        ssize_t n = recv_now();
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
+            if (timeout_ms <= 0) return {RxKind::timeout, CanError::of(CanErrorKind::timeout)};
+            pollfd p{fd_, POLLIN, 0};
+            // A signal ends the wait early, reported as a timeout: a program that stops on
+            // SIGTERM does so promptly instead of after a whole lockstep wait.
+            const int r = ::poll(&p, 1, timeout_ms);
+            if (r < 0 && errno == EINTR) return {RxKind::timeout, CanError::of(CanErrorKind::timeout)};
+            if (r < 0) return {RxKind::failure, CanError::of(CanErrorKind::io_error, errno)};
+            if (r == 0) return {RxKind::timeout, CanError::of(CanErrorKind::timeout)};
+            n = recv_now();
+        }
         if (n < 0) {
             if (errno == EAGAIN || errno == EWOULDBLOCK) return {RxKind::timeout, CanError::of(CanErrorKind::timeout)};
             return {RxKind::failure, CanError::of(errno_kind(errno), errno)};

@@ -12,6 +12,7 @@
 #include "swarmbot/hal/socketcan/frame.hpp"
 #include "swarmbot/hal/socketcan/protocol.hpp"
 #include "swarmbot/hal/socketcan/signal_codec.hpp"
+#include "swarmbot/signal_resolution.hpp"
 
 namespace swarmbot::socketcan {
 
@@ -69,21 +70,31 @@ constexpr Classified classify(const Frame& f) {
 }
 
 // ---- small helpers ------------------------------------------------------------------------------
-// Wraps an angle to [-pi, pi).
-inline float wrap_angle(float a) {
-    if (!std::isfinite(a)) return 0.0f;
-    constexpr double two_pi = 2.0 * 3.14159265358979323846;
-    double x = std::fmod(static_cast<double>(a) + 3.14159265358979323846, two_pi);
-    if (x < 0) x += two_pi;
-    float r = static_cast<float>(x - 3.14159265358979323846);
-    return r >= pi ? r - 2.0f * pi : r;
-}
+// Wraps an angle to [-pi, pi) (swarmbot/signal_resolution.hpp: the mock wraps the same way).
+inline float wrap_angle(float a) { return resolution::wrap_angle(a); }
 
-// A decoded bearing may be the +pi end of the quantised range: fold it back into [-pi, pi).
+// A decoded bearing may be the +pi end of a range wider than pi: fold it back into [-pi, pi).
 inline float decoded_bearing(double v) {
     float f = static_cast<float>(v);
     return f >= pi ? f - 2.0f * pi : f;
 }
+
+// Every physical signal is packed with the scaling of the quantity it carries, the one the mock
+// quantises its readings and commands with: the values a controller sees over CAN are those it
+// sees in-process, bit for bit.
+namespace detail {
+constexpr bool scaled_as(Msg m, std::size_t i, const resolution::FixedPoint& fp) { return scaling(spec(m).signals[i]) == fp; }
+}  // namespace detail
+static_assert(detail::scaled_as(Msg::traction_cmd, 0, resolution::track_speed) && detail::scaled_as(Msg::traction_cmd, 1, resolution::track_speed));
+static_assert(detail::scaled_as(Msg::turret_cmd, 0, resolution::turret_rate));
+static_assert(detail::scaled_as(Msg::traction_speed, 0, resolution::track_speed) && detail::scaled_as(Msg::traction_speed, 1, resolution::track_speed));
+static_assert(detail::scaled_as(Msg::turret_angle, 0, resolution::angle));
+static_assert(detail::scaled_as(Msg::gripper_state, 0, resolution::aperture));
+static_assert(detail::scaled_as(Msg::proximity_a, 0, resolution::proximity) && detail::scaled_as(Msg::proximity_d, 2, resolution::proximity));
+static_assert(detail::scaled_as(Msg::imu_accel, 0, resolution::acceleration) && detail::scaled_as(Msg::imu_accel, 2, resolution::acceleration));
+static_assert(detail::scaled_as(Msg::camera_light, 0, resolution::angle));
+static_assert(detail::scaled_as(Msg::camera_blob, 3, resolution::blob_bearing) && detail::scaled_as(Msg::camera_blob, 4, resolution::blob_distance));
+static_assert(detail::scaled_as(Msg::camera_blob, 6, resolution::blob_bearing) && detail::scaled_as(Msg::camera_blob, 7, resolution::blob_distance));
 
 constexpr Frame empty_frame(Msg m) {
     Frame f{};
@@ -108,7 +119,7 @@ inline CommandFrames encode_commands(const ActuatorCommands& c, std::uint16_t ho
     Frame& r = out[1] = empty_frame(Msg::turret_cmd);
     set_physical(r, sig(Msg::turret_cmd, 0), c.turret_rotation_speed);
     Frame& g = out[2] = empty_frame(Msg::gripper_cmd);
-    set_raw(g, sig(Msg::gripper_cmd, 0), static_cast<std::int64_t>(c.gripper) <= 2 ? static_cast<std::int64_t>(c.gripper) : 0);
+    set_raw(g, sig(Msg::gripper_cmd, 0), static_cast<std::int64_t>(resolution::reported_gripper(c.gripper)));
     Frame& l = out[3] = empty_frame(Msg::led_cmd);
     for (std::size_t i = 0; i < led_count; ++i) set_raw(l, sig(Msg::led_cmd, i), static_cast<std::int64_t>(c.leds[i]) & 3);
     Frame& h = out[4] = empty_frame(Msg::host_status);

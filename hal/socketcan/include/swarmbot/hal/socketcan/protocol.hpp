@@ -20,6 +20,7 @@
 #include <string_view>
 
 #include "swarmbot/hal/socketcan/frame.hpp"
+#include "swarmbot/signal_resolution.hpp"
 
 namespace swarmbot::socketcan {
 
@@ -81,17 +82,20 @@ struct MessageSpec {
     std::span<const SignalSpec> signals;
 };
 
-inline constexpr double speed_factor = 0.0001;      // m/s per bit: 0.1 mm/s
-inline constexpr double speed_limit = 0.5;          // m/s, covers the s-bot's +-0.3 m/s with margin
-inline constexpr double angle_factor = 0.0001;      // rad per bit
-inline constexpr double angle_limit = 3.1416;       // rad, covers [-pi, pi)
-inline constexpr double turret_rate_limit = 3.0;    // rad/s
-inline constexpr double accel_factor = 0.001;       // m/s^2 per bit
-inline constexpr double accel_limit = 19.613;       // m/s^2, +-2 g
-inline constexpr double blob_bearing_factor = 0.0008;  // rad per bit (13-bit signed covers +-3.2768)
-inline constexpr double blob_distance_factor = 0.0003; // m per bit (11-bit unsigned covers 0..0.614)
-inline constexpr double blob_distance_limit = 0.6;     // m
-inline constexpr double aperture_factor = 0.0001;   // rad per bit
+// The scalings are the s-bot's sensor and actuator resolution (swarmbot/signal_resolution.hpp),
+// which the kinematic mock applies too: a run over CAN sees exactly what an in-process run sees.
+namespace res = swarmbot::resolution;
+inline constexpr double speed_factor = res::track_speed.factor;   // m/s per bit: 0.1 mm/s
+inline constexpr double speed_limit = res::track_speed.max;       // m/s, covers the s-bot's +-0.3 m/s with margin
+inline constexpr double angle_factor = res::angle.factor;         // rad per bit
+inline constexpr double angle_limit = res::angle.max;             // rad: pi, so decoded angles lie in [-pi, pi)
+inline constexpr double turret_rate_limit = res::turret_rate.max; // rad/s
+inline constexpr double accel_factor = res::acceleration.factor;  // m/s^2 per bit
+inline constexpr double accel_limit = res::acceleration.max;      // m/s^2, +-2 g
+inline constexpr double blob_bearing_factor = res::blob_bearing.factor;    // rad per bit (13-bit signed)
+inline constexpr double blob_distance_factor = res::blob_distance.factor;  // m per bit (11-bit unsigned covers 0..0.614)
+inline constexpr double blob_distance_limit = res::blob_distance.max;      // m
+inline constexpr double aperture_factor = res::aperture.factor;   // rad per bit
 
 // Commands (host -> boards)
 inline constexpr std::array<SignalSpec, 2> traction_cmd_signals{{
@@ -99,7 +103,7 @@ inline constexpr std::array<SignalSpec, 2> traction_cmd_signals{{
     {"RightSpeedCmd", 16, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Commanded speed of the right track"},
 }};
 inline constexpr std::array<SignalSpec, 1> turret_cmd_signals{{
-    {"TurretRotationCmd", 0, 16, true, angle_factor, 0.0, -turret_rate_limit, turret_rate_limit, "rad/s", "Commanded rotation speed of the tracks relative to the turret, counter-clockwise positive"},
+    {"TurretRotationCmd", 0, 16, true, res::turret_rate.factor, 0.0, -turret_rate_limit, turret_rate_limit, "rad/s", "Commanded rotation speed of the tracks relative to the turret, counter-clockwise positive"},
 }};
 inline constexpr std::array<SignalSpec, 1> gripper_cmd_signals{{
     {"GripperCmd", 0, 8, false, 1.0, 0.0, 0.0, 2.0, "", "Gripper command: hold the current aperture, open, or close", gripper_command_values},

@@ -7,6 +7,7 @@
 
 #include "swarmbot/hal/socketcan/frame.hpp"
 #include "swarmbot/hal/socketcan/protocol.hpp"
+#include "swarmbot/signal_resolution.hpp"
 
 namespace swarmbot::socketcan {
 
@@ -34,37 +35,20 @@ constexpr void set_raw(Frame& f, const SignalSpec& s, std::int64_t raw) {
     set_frame_word(f, w);
 }
 
-// Smallest and largest raw values whose physical value lies in [min, max]. The small epsilon
-// absorbs the binary representation of decimal factors (0.0001 * 5000 must count as 0.5).
-constexpr double raw_epsilon = 1e-6;
-constexpr std::int64_t ceil_to_int(double x) {
-    const auto t = static_cast<std::int64_t>(x);
-    return (static_cast<double>(t) < x) ? t + 1 : t;
-}
-constexpr std::int64_t floor_to_int(double x) {
-    const auto t = static_cast<std::int64_t>(x);
-    return (static_cast<double>(t) > x) ? t - 1 : t;
-}
-constexpr std::int64_t raw_min(const SignalSpec& s) { return ceil_to_int((s.min - s.offset) / s.factor - raw_epsilon); }
-constexpr std::int64_t raw_max(const SignalSpec& s) { return floor_to_int((s.max - s.offset) / s.factor + raw_epsilon); }
+// The signal's scaling; the conversions are the ones the mock uses too (signal_resolution.hpp).
+constexpr resolution::FixedPoint scaling(const SignalSpec& s) { return {s.factor, s.offset, s.min, s.max}; }
+
+// Smallest and largest raw values whose physical value lies in [min, max].
+constexpr std::int64_t raw_min(const SignalSpec& s) { return scaling(s).raw_min(); }
+constexpr std::int64_t raw_max(const SignalSpec& s) { return scaling(s).raw_max(); }
 
 constexpr bool raw_in_range(const SignalSpec& s, std::int64_t raw) { return raw >= raw_min(s) && raw <= raw_max(s); }
 
-constexpr double physical_from_raw(const SignalSpec& s, std::int64_t raw) {
-    return static_cast<double>(raw) * s.factor + s.offset;
-}
+constexpr double physical_from_raw(const SignalSpec& s, std::int64_t raw) { return scaling(s).to_physical(raw); }
 
 // Physical -> raw: rounded to the nearest step and saturated to the signal's range (a command
 // beyond the range is limited, not wrapped). NaN encodes as the raw value nearest to 0.
-inline std::int64_t raw_from_physical(const SignalSpec& s, double physical) {
-    std::int64_t lo = raw_min(s), hi = raw_max(s);
-    double r = (physical - s.offset) / s.factor;
-    if (std::isnan(r)) r = -s.offset / s.factor;
-    if (!(r > static_cast<double>(lo))) return lo;
-    if (!(r < static_cast<double>(hi))) return hi;
-    std::int64_t v = static_cast<std::int64_t>(std::llround(r));
-    return v < lo ? lo : (v > hi ? hi : v);
-}
+inline std::int64_t raw_from_physical(const SignalSpec& s, double physical) { return scaling(s).to_raw(physical); }
 
 inline void set_physical(Frame& f, const SignalSpec& s, double physical) { set_raw(f, s, raw_from_physical(s, physical)); }
 constexpr double get_physical(const Frame& f, const SignalSpec& s) { return physical_from_raw(s, get_raw(f, s)); }

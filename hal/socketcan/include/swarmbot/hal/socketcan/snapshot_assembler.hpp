@@ -104,20 +104,18 @@ public:
         return HalStatus::good();
     }
 
-    // Ends the current read cycle: what arrives from now on is one cycle newer.
+    // Ends the current read cycle: what arrives from now on is one cycle newer. A complete
+    // tick is consumed by it; an incomplete one keeps collecting its statuses, so that a tick
+    // whose frames straddle two cycles (a lockstep read that timed out midway) still completes.
     void advance() {
         ++cycle_;
-        status_seen_mask_ = 0;
+        if (tick_complete()) status_seen_mask_ = 0;
     }
 
-    // True when every board's status frame arrived in this cycle, all with the same tick: the
-    // boards finished sending that tick (used by lockstep reads).
-    bool tick_complete() const {
-        if (status_seen_mask_ != (1u << board_count) - 1) return false;
-        for (std::size_t d = 1; d < board_count; ++d)
-            if (status_tick_[d] != status_tick_[0]) return false;
-        return true;
-    }
+    // True when every board's status frame of one tick (the latest tick a status announced)
+    // arrived since the last complete tick was consumed: the boards finished sending that tick
+    // (used by lockstep reads).
+    bool tick_complete() const { return status_seen_mask_ == (1u << board_count) - 1; }
 
     bool seen(Device d) const {
         if (d == Device::proximity) return prox_ever_[0] && prox_ever_[1] && prox_ever_[2] && prox_ever_[3];
@@ -155,8 +153,13 @@ private:
         std::uint8_t flags = 0;
         for (std::size_t b = 0; b < 6; ++b) flags = static_cast<std::uint8_t>(flags | (get_raw(f, sig(m, 1 + b)) << b));
         status_[d] = BoardStatus{flags, static_cast<BoardState>(get_raw(f, sig(m, 7)))};
-        status_tick_[d] = static_cast<std::uint16_t>(get_raw(f, sig(m, 0)));
+        const auto tick = static_cast<std::uint16_t>(get_raw(f, sig(m, 0)));
+        status_tick_[d] = tick;
         status_ever_[d] = true;
+        if (tick != collecting_tick_) {  // a newer (or restarted) tick: collect its statuses afresh
+            collecting_tick_ = tick;
+            status_seen_mask_ = 0;
+        }
         status_seen_mask_ = static_cast<std::uint8_t>(status_seen_mask_ | (1u << d));
         if (static_cast<Device>(d) == Device::leds) mark(Device::leds);  // the LED board sends no data
         return FeedResult::accepted;
@@ -229,7 +232,8 @@ private:
     std::array<BoardStatus, board_count> status_{};
     std::array<bool, board_count> status_ever_{};
     std::array<std::uint16_t, board_count> status_tick_{};
-    std::uint8_t status_seen_mask_ = 0;
+    std::uint8_t status_seen_mask_ = 0;   // boards whose status of collecting_tick_ arrived
+    std::uint16_t collecting_tick_ = 0;
     MalformedCounts malformed_{};
 };
 

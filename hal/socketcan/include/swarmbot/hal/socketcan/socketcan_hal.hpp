@@ -72,7 +72,7 @@ public:
         if (state_ != Lifecycle::active) return status_ = HalStatus::failed(state_ == Lifecycle::unconfigured ? HalError::not_configured : HalError::not_active);
         cycle_bus_error_ = false;
         if (interface_down_) try_recover_interface();
-        if (!interface_down_) drain();
+        if (!interface_down_) drain(cfg_.lockstep ? cfg_.lockstep_timeout_ms : 0);
         assembler_.build(out);
         if (cfg_.lockstep && assembler_.tick_complete()) board_tick_ = assembler_.board_tick(Device::camera);
         HalStatus s = HalStatus::good();
@@ -97,6 +97,25 @@ public:
     }
 
     HalStatus status() const { return status_; }
+
+    // ---- lockstep start ----
+    // Waits, at most timeout_ms, until the boards' frames of one whole tick have arrived,
+    // without starting a read cycle: the controller's first tick then sees that tick fresh,
+    // instead of ticking (and safe-stopping) on the silence before the emulator started.
+    // Returns whether a whole tick is there.
+    bool await_boards(int timeout_ms) {
+        if (state_ != Lifecycle::active) return false;
+        if (interface_down_) try_recover_interface();
+        if (!interface_down_) drain(timeout_ms);
+        return assembler_.tick_complete();
+    }
+    // Tells the boards (the emulator) that this host is there: the safe state with HOST_STATUS
+    // "inactive", as at activation. Sent while waiting for the first tick, so that an emulator
+    // started after this host learns of it.
+    HalStatus announce() {
+        if (state_ != Lifecycle::active) return HalStatus::failed(HalError::not_active);
+        return send_commands(ActuatorCommands::safe(), HostState::inactive);
+    }
 
     // ---- diagnostics ----
     const MalformedCounts& malformed() const { return assembler_.malformed(); }
@@ -129,11 +148,13 @@ private:
         return static_cast<long>(ts.tv_sec) * 1000L + ts.tv_nsec / 1000000L;
     }
 
-    void drain() {
-        const long deadline = now_ms() + (cfg_.lockstep ? cfg_.lockstep_timeout_ms : 0);
+    // Feeds what is queued to the assembler; with wait_ms > 0, waits at most that long for the
+    // rest of a whole tick.
+    void drain(int wait_ms) {
+        const long deadline = now_ms() + wait_ms;
         for (int i = 0; i < cfg_.max_frames_per_read; ++i) {
             int wait = 0;
-            if (cfg_.lockstep) {
+            if (wait_ms > 0) {
                 if (assembler_.tick_complete()) return;
                 const long left = deadline - now_ms();
                 wait = left > 0 ? static_cast<int>(left) : 0;
@@ -184,17 +205,14 @@ private:
         const std::uint16_t tick = cfg_.lockstep ? board_tick_ : host_tick_;
         const CommandFrames frames = encode_commands(c, tick, state);
         if (state != HostState::inactive) ++host_tick_;
-        for (const Frame& f : frames) {
-            const CanError e = socket_.send(f);
-            if (e.ok()) continue;
-            last_error_ = e;
-            switch (e.kind) {
-                case CanErrorKind::interface_down: on_failure(e); return HalStatus::failed(HalError::interface_down);
-                case CanErrorKind::tx_queue_full: return HalStatus::failed(HalError::transmit_failed);
-                default: return HalStatus::failed(HalError::io_error);
-            }
+        const CanError e = socket_.send_all(frames);  // in order, HOST_STATUS last
+        if (e.ok()) return HalStatus::good();
+        last_error_ = e;
+        switch (e.kind) {
+            case CanErrorKind::interface_down: on_failure(e); return HalStatus::failed(HalError::interface_down);
+            case CanErrorKind::tx_queue_full: return HalStatus::failed(HalError::transmit_failed);
+            default: return HalStatus::failed(HalError::io_error);
         }
-        return HalStatus::good();
     }
 
     SocketCanConfig cfg_;

@@ -1,0 +1,32 @@
+#pragma once
+// sbot_board_emulator's command line: parsed and validated before any CAN interface is opened
+// (bad input: exit status 2 and one line naming the argument).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarmbot/experiment/scenario.hpp"
+
+namespace swarmbot::board_emulator {
+
+struct Options {
+    std::vector<std::string> interfaces;  // one per robot, robot k on interfaces[k]
+    bool lockstep = false;
+    experiment::Scenario scenario{};      // robots = interfaces.size()
+    std::uint64_t seed = 1;
+    std::optional<experiment::StrategyId> strategy;  // only labels the record
+    std::optional<std::string> json;
+    int lockstep_timeout_ms = 10000;
+};
+
+struct ParseResult {
+    std::optional<Options> options;  // on success
+    std::string help;                // --help: print it, exit 0
+    std::string error;               // otherwise: print it, exit 2
+};
+
+ParseResult parse_options(int argc, char** argv);
+
+}  // namespace swarmbot::board_emulator

@@ -1,0 +1,317 @@
+// Hardware-in-the-loop with the board emulator (one user-mode Linux boot, vcan0..vcan2):
+//   3. a whole 3-s-bot hill-crossing trial over CAN: 3 sbot_firmware --lockstep processes and one
+//      sbot_board_emulator --lockstep give the record of hill_crossing in-process with the same
+//      seed and scenario (trajectory_hash, outcome, ticks and every other observed field);
+//   2. candump -L records a firmware + emulator run (10 Hz clocks, no lockstep) and canmatrix
+//      decodes every frame of the log with sbot.dbc (tests/socketcan/check_dbc.py);
+//   4. the emulator killed mid-run: each firmware reports stale sensors and commands the safe
+//      stop within 3 ticks, and resumes when a new emulator comes up.
+// Paths come from the environment: SWARMBOT_FIRMWARE, SWARMBOT_EMULATOR, SWARMBOT_HILL_CROSSING,
+// SWARMBOT_CHECK_DBC, SWARMBOT_DBC; the scenario from SWARMBOT_HIL3_* (see tests/hil/CMakeLists.txt).
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <csignal>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "swarmbot/hal/socketcan/can_socket.hpp"
+#include "swarmbot/hal/socketcan/codec.hpp"
+
+extern char** environ;
+
+using namespace swarmbot;
+using namespace swarmbot::socketcan;
+
+namespace {
+
+constexpr std::size_t robots = 3;
+
+long now_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1000L + ts.tv_nsec / 1000000L;
+}
+
+std::string env(const char* name) {
+    const char* v = std::getenv(name);
+    INFO(name);
+    REQUIRE(v != nullptr);
+    return v;
+}
+
+std::string temp_path(const char* stem) {
+    std::string p = std::string("/tmp/swarmbot-hil-") + stem + "-XXXXXX";
+    const int fd = mkstemp(p.data());
+    REQUIRE(fd >= 0);
+    close(fd);
+    return p;
+}
+
+// Starts argv[0] with stdout and stderr to `log` (when given).
+pid_t spawn(const std::vector<std::string>& args, const std::string& log = "") {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    if (!log.empty()) {
+        posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+        posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+    }
+    pid_t pid = 0;
+    const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    INFO(args[0]);
+    REQUIRE(rc == 0);
+    return pid;
+}
+
+// Waits at most timeout_ms for `pid`; returns its exit status, or -1 after killing it.
+int wait_exit(pid_t pid, long timeout_ms) {
+    const long deadline = now_ms() + timeout_ms;
+    int status = 0;
+    while (now_ms() < deadline) {
+        const pid_t r = waitpid(pid, &status, WNOHANG);
+        if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+        usleep(10000);
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    return -1;
+}
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+nlohmann::json first_trial(const std::string& path) {
+    const nlohmann::json doc = nlohmann::json::parse(slurp(path), nullptr, false);
+    INFO(path << ": " << slurp(path));
+    REQUIRE(doc.is_object());
+    REQUIRE(doc.contains("trials"));
+    REQUIRE(doc["trials"].size() == 1);
+    return doc["trials"][0];
+}
+
+std::vector<pid_t> start_firmware(const std::string& firmware, const std::string& strategy, const std::string& seed,
+                                  int timeout_ms, const std::string& log) {
+    std::vector<pid_t> pids;
+    for (std::size_t k = 0; k < robots; ++k)
+        pids.push_back(spawn({firmware, "--can", "vcan" + std::to_string(k), "--strategy", strategy, "--seed", seed, "--robot",
+                              std::to_string(k), "--lockstep", "--lockstep-timeout-ms", std::to_string(timeout_ms)},
+                             log));
+    return pids;
+}
+
+void stop_firmware(const std::vector<pid_t>& pids) {
+    for (pid_t p : pids) kill(p, SIGTERM);
+    for (pid_t p : pids) CHECK(wait_exit(p, 5000) == 0);
+}
+
+// Every HOST_STATUS seen on one interface.
+struct HostStatusLog {
+    struct Entry {
+        long at_ms;
+        std::uint16_t tick;
+        HostState state;
+    };
+    std::vector<Entry> entries;
+};
+
+// Watches vcan0..2 (the firmware's HOST_STATUS frames) for `ms` milliseconds.
+void watch(std::array<CanSocket, robots>& s, std::array<HostStatusLog, robots>& logs, long ms) {
+    const long deadline = now_ms() + ms;
+    while (now_ms() < deadline) {
+        bool any = false;
+        for (std::size_t k = 0; k < robots; ++k) {
+            Frame f;
+            while (s[k].receive(f, 0).kind == RxKind::frame) {
+                any = true;
+                if (f.id != spec(Msg::host_status).id || f.len != spec(Msg::host_status).dlc) continue;
+                logs[k].entries.push_back({now_ms(), static_cast<std::uint16_t>(get_raw(f, sig(Msg::host_status, 0))),
+                                           static_cast<HostState>(get_raw(f, sig(Msg::host_status, 1)))});
+            }
+        }
+        if (!any) usleep(2000);
+    }
+}
+
+// One trial over CAN against the same trial in-process.
+void compare_trial(const std::string& strategy, const std::string& seed) {
+    const std::string firmware = env("SWARMBOT_FIRMWARE"), emulator = env("SWARMBOT_EMULATOR"), hill = env("SWARMBOT_HILL_CROSSING");
+    const std::string slope = env("SWARMBOT_HIL3_SLOPE"), limit = env("SWARMBOT_HIL3_TIME_LIMIT");
+    INFO("strategy " << strategy << ", seed " << seed << ", hill " << slope << " deg, time limit " << limit << " s");
+
+    const std::string in_process = temp_path("inprocess");
+    const std::vector<std::string> world = {"--hill-slope", slope, "--seed", seed, "--time-limit", limit};
+    std::vector<std::string> hc = {hill, "--trials", "1", "--strategy", strategy, "--jobs", "1", "--json", in_process};
+    hc.insert(hc.end(), world.begin(), world.end());
+    REQUIRE(wait_exit(spawn(hc, "/dev/null"), 60000) == 0);
+    const nlohmann::json expected = first_trial(in_process);
+    INFO("in-process: " << expected.dump());
+    // The scenario must end the trial on its own: a timeout would compare a truncated run.
+    REQUIRE(expected["failure"] != "timeout");
+
+    const std::string fw_log = temp_path("firmware"), emu_log = temp_path("emulator"), over_can = temp_path("overcan");
+    // A generous lockstep timeout: a timed-out read would tick a controller on old data.
+    const std::vector<pid_t> fw = start_firmware(firmware, strategy, seed, 5000, fw_log);
+    std::vector<std::string> em = {emulator, "--can", "vcan0,vcan1,vcan2", "--lockstep", "--strategy", strategy, "--json", over_can};
+    em.insert(em.end(), world.begin(), world.end());
+    const long t0 = now_ms();
+    const int rc = wait_exit(spawn(em, emu_log), 100000);
+    const long wall_ms = now_ms() - t0;
+    stop_firmware(fw);
+    INFO("emulator log:\n" << slurp(emu_log) << "firmware log:\n" << slurp(fw_log));
+    REQUIRE(rc == 0);
+    const nlohmann::json got = first_trial(over_can);
+    INFO("over CAN: " << got.dump());
+    WARN("HIL 3 (" << strategy << ", seed " << seed << "): " << got["ticks"] << " ticks over CAN in " << wall_ms << " ms wall, "
+                   << (got["success"] == true ? std::string("success") : got["failure"].get<std::string>()) << ", hash "
+                   << got["trajectory_hash"].get<std::string>());
+    CHECK(got["trajectory_hash"] == expected["trajectory_hash"]);
+    CHECK(got["success"] == expected["success"]);
+    CHECK(got["failure"] == expected["failure"]);
+    CHECK(got["ticks"] == expected["ticks"]);
+    for (const char* field : {"strategy", "completion_time_s", "toppled", "assembled", "swarmbot_size", "time_to_assemble_s",
+                              "hill_slope_deg", "hill_angle_deg", "robots", "time_limit_s", "noise", "seed"}) {
+        INFO(field);
+        CHECK(got[field] == expected[field]);
+    }
+    const nlohmann::json doc = nlohmann::json::parse(slurp(over_can));
+    CHECK(doc["emulator"]["late_host_ticks"] == 0);
+    for (const auto& p : {in_process, fw_log, emu_log, over_can}) unlink(p.c_str());
+}
+
+}  // namespace
+
+TEST_CASE("HIL 3: 3-s-bot trials over CAN (3 firmware processes, the emulator in lockstep) are hill_crossing's trials", "[hil][emulator]") {
+    // "strategy:seed" pairs, comma-separated.
+    const std::string runs = env("SWARMBOT_HIL3_RUNS");
+    std::size_t start = 0;
+    while (start < runs.size()) {
+        const std::size_t comma = std::min(runs.find(',', start), runs.size());
+        const std::string run = runs.substr(start, comma - start);
+        const std::size_t colon = run.find(':');
+        REQUIRE(colon != std::string::npos);
+        compare_trial(run.substr(0, colon), run.substr(colon + 1));
+        start = comma + 1;
+    }
+}
+
+TEST_CASE("HIL 2: candump -L of a firmware + emulator run decodes with sbot.dbc", "[hil][emulator]") {
+    const std::string firmware = env("SWARMBOT_FIRMWARE"), emulator = env("SWARMBOT_EMULATOR");
+    const std::string check_dbc = env("SWARMBOT_CHECK_DBC"), dbc = env("SWARMBOT_DBC");
+    const std::string log = temp_path("candump"), fw_log = temp_path("firmware2"), emu_log = temp_path("emulator2");
+    const pid_t dump = spawn({"sh", "-c", "exec candump -L vcan0 > " + log});
+    usleep(300000);  // candump binds before the traffic starts
+    std::vector<pid_t> fw;
+    for (std::size_t k = 0; k < robots; ++k)  // 10 Hz clocks on both sides: the robot's ordinary mode
+        fw.push_back(spawn({firmware, "--can", "vcan" + std::to_string(k), "--strategy", "basic", "--seed", "5", "--robot",
+                            std::to_string(k)},
+                           fw_log));
+    const int rc = wait_exit(spawn({emulator, "--can", "vcan0,vcan1,vcan2", "--seed", "5", "--time-limit", "3"}, emu_log), 20000);
+    stop_firmware(fw);
+    usleep(100000);
+    kill(dump, SIGINT);
+    CHECK(wait_exit(dump, 5000) >= 0);
+    INFO("emulator log:\n" << slurp(emu_log) << "firmware log:\n" << slurp(fw_log));
+    REQUIRE(rc == 0);
+    const std::string cmd = "/usr/bin/python3 " + check_dbc + " --dbc " + dbc + " --candump " + log +
+                            " --require TRACTION_CMD,TURRET_CMD,GRIPPER_CMD,LED_CMD,HOST_STATUS,TRACTION_SPEED,TURRET_ANGLE,"
+                            "GRIPPER_STATE,PROXIMITY_A,PROXIMITY_B,PROXIMITY_C,PROXIMITY_D,IMU_ACCEL,CAMERA_LIGHT,CAMERA_BLOB,"
+                            "STATUS_TRACTION,STATUS_TURRET,STATUS_GRIPPER,STATUS_PROXIMITY,STATUS_LEDS,STATUS_IMU,STATUS_CAMERA";
+    INFO(cmd);
+    CHECK(std::system(cmd.c_str()) == 0);
+    for (const auto& p : {log, fw_log, emu_log}) unlink(p.c_str());
+}
+
+TEST_CASE("HIL 4: the emulator killed mid-run: every firmware safe-stops within 3 ticks, and resumes with a new emulator", "[hil][emulator]") {
+    const std::string firmware = env("SWARMBOT_FIRMWARE"), emulator = env("SWARMBOT_EMULATOR");
+    std::array<CanSocket, robots> mon;
+    for (std::size_t k = 0; k < robots; ++k) REQUIRE(mon[k].open(("vcan" + std::to_string(k)).c_str()).ok());
+    std::array<HostStatusLog, robots> logs;
+    const std::string fw_log = temp_path("firmware4"), emu_log = temp_path("emulator4");
+    const std::vector<pid_t> fw = start_firmware(firmware, "basic", "9", 100, fw_log);
+    const std::vector<std::string> em = {emulator, "--can", "vcan0,vcan1,vcan2", "--lockstep", "--seed", "9", "--time-limit", "600"};
+    const pid_t first = spawn(em, emu_log);
+    // Running: every firmware answers ticks in state active (processes start slowly in UML).
+    auto actives = [&](std::size_t k) {
+        std::size_t active = 0;
+        for (const auto& e : logs[k].entries) active += e.state == HostState::active;
+        return active;
+    };
+    const long running_deadline = now_ms() + 20000;
+    auto all_running = [&] { return actives(0) >= 10 && actives(1) >= 10 && actives(2) >= 10; };
+    while (!all_running() && now_ms() < running_deadline) watch(mon, logs, 100);
+    INFO("active host ticks seen: " << actives(0) << ", " << actives(1) << ", " << actives(2) << "\nemulator log:\n" << slurp(emu_log));
+    REQUIRE(all_running());
+    REQUIRE(kill(first, SIGKILL) == 0);
+    const long killed_at = now_ms();
+    std::array<std::size_t, robots> before{};
+    for (std::size_t k = 0; k < robots; ++k) before[k] = logs[k].entries.size();
+    watch(mon, logs, 1500);
+    waitpid(first, nullptr, 0);
+    for (std::size_t k = 0; k < robots; ++k) {
+        INFO("vcan" << k);
+        const auto& e = logs[k].entries;
+        std::size_t stop = e.size();
+        for (std::size_t i = before[k]; i < e.size(); ++i)
+            if (e[i].state == HostState::safe_stop) {
+                stop = i;
+                break;
+            }
+        REQUIRE(stop < e.size());
+        // Every tick since the last whole board tick answers that tick again (lockstep): count
+        // the host's ticks since its answer to it, up to the safe stop.
+        std::size_t same = 0;
+        for (std::size_t i = stop + 1; i-- > 0 && e[i].tick == e[stop].tick && e[i].state != HostState::inactive;) ++same;
+        const std::size_t ticks_without_data = same - 1;
+        INFO("ticks without board data until the safe stop: " << ticks_without_data << ", "
+                                                              << (e[stop].at_ms - killed_at) << " ms after the kill");
+        CHECK(ticks_without_data >= 1);
+        CHECK(ticks_without_data <= 3);
+        for (std::size_t i = stop; i < e.size(); ++i) CHECK(e[i].state == HostState::safe_stop);  // stays stopped
+    }
+    {
+        const std::string fl = slurp(fw_log);
+        INFO(fl);
+        std::size_t reports = 0;
+        for (std::size_t at = fl.find("safe stop: stale_data"); at != std::string::npos; at = fl.find("safe stop: stale_data", at + 1)) ++reports;
+        CHECK(reports == robots);  // each firmware reports its stale sensors
+    }
+    // A new emulator comes up (a new world, ticks from 0 again): every firmware resumes.
+    for (auto& l : logs) l.entries.clear();
+    const pid_t second = spawn({emulator, "--can", "vcan0,vcan1,vcan2", "--lockstep", "--seed", "9", "--time-limit", "3"}, emu_log);
+    const long deadline = now_ms() + 15000;
+    int rc = -2;
+    while (now_ms() < deadline && rc == -2) {
+        watch(mon, logs, 100);
+        int status = 0;
+        if (waitpid(second, &status, WNOHANG) == second) rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    }
+    if (rc == -2) rc = wait_exit(second, 0);
+    stop_firmware(fw);
+    INFO("emulator log:\n" << slurp(emu_log) << "firmware log:\n" << slurp(fw_log));
+    CHECK(rc == 0);  // it got every robot's commands for each of its 30 ticks
+    for (std::size_t k = 0; k < robots; ++k) {
+        INFO("vcan" << k);
+        CHECK(actives(k) >= 25);
+    }
+    for (const auto& p : {fw_log, emu_log}) unlink(p.c_str());
+}
