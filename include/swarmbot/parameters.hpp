@@ -25,7 +25,11 @@ struct Parameters {
     // ---- perception ----
     float close_distance = 0.08f;  // m; seed: "within 8cm of a red object" (camera distance to the LED)
     float front_sector = deg_to_rad(90.0f);  // front-left = (0, +90deg], front-right = [-90deg, 0)
-    float neighbour_range = 0.20f;  // m; LEDs this near belong to s-bots of the same swarm-bot (axis estimate)
+    float neighbour_range = 0.20f;  // m; LEDs this near belong to s-bots of the same swarm-bot
+    float axis_led_range = 0.32f;   // m; LEDs used for the swarm-bot's axis estimate: all of a chain of three
+    // (its far member's LEDs are up to 0.30 m from the lead). Swept in the mock (coordination, 30 deg,
+    // angle 60, 40 trials; angle 80, 20 trials): 0.20 m (the nearest neighbour only) 25 and 12
+    // successes, 0.26 m 26 and 14, 0.32 m 26 and 14, 0.40 m 25 and 14.
     // m; an LED this near the centre sits on a ring touching ours: a gripping s-bot's LED 0 is
     // one ring radius (58 mm) plus the grip gap (up to the mock's 30 mm reach) away.
     float attached_led_range = 0.095f;

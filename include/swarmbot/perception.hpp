@@ -69,7 +69,7 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
                 shared_left = bearing > 0.0f;
             }
         }
-        if (b.distance < params.neighbour_range) {
+        if (b.distance < params.axis_led_range) {
             sum_x += b.distance * std::cos(bearing);
             sum_y += b.distance * std::sin(bearing);
             ++near_count;

@@ -47,7 +47,7 @@ struct Percepts {
     float obstacle_bearing = 0.0f;   // rad, turret frame, reading-weighted direction of obstacles
 
     // Swarm-bot axis as seen from this s-bot: direction (turret frame) of the centroid of the
-    // nearby LEDs, i.e. towards the neighbouring s-bot(s) of a linear swarm-bot.
+    // LEDs within Parameters::axis_led_range, i.e. along the rest of a linear swarm-bot.
     bool neighbours_seen = false;
     float neighbour_bearing = 0.0f;
 
