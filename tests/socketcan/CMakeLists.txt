@@ -31,3 +31,10 @@ target_include_directories(bench_can PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 swarmbot_warnings(bench_can)
 add_test(NAME bench_can COMMAND bench_can --ticks 20000)
 set_tests_properties(bench_can PROPERTIES LABELS bench TIMEOUT 120)
+
+# sbot_board_emulator rejects every bad argument with one line naming it (exit 2), and an absent
+# interface with a clear error (exit 1).
+if(TARGET sbot_board_emulator)
+  add_test(NAME sbot_board_emulator_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/emulator_cli.sh $<TARGET_FILE:sbot_board_emulator>)
+  set_tests_properties(sbot_board_emulator_cli PROPERTIES LABELS unit)
+endif()
