@@ -59,25 +59,33 @@ TEST_CASE("connected coordination on 30 deg hills at 0, 45 and 80 deg: assemble,
             assembled += r.assembled ? 1 : 0;
             if (r.success && r.retreat_cycles >= 1) ++crossed_after_retreat;
         }
-        // At 80 deg, in one of these ten trials (seed 1) an s-bot topples on the nearby slope
-        // while the s-bots are still assembling (two seeds formed; Self Assemble and Wait have
-        // no toppling check in the seed's controller). Every other trial assembles.
+        // At 80 deg an s-bot can topple on the nearby slope while the others are still
+        // assembling (Self Assemble and Wait have no toppling check in the seed's controller):
+        // one trial of these ten did, before the boards' resolution was modelled.
         CHECK(assembled >= (angle < 60.0 ? 10 : 9));
         CHECK(crossed_after_retreat >= 1);
     }
 }
 
+// Trials are cheap (a few ms each), so this comparison uses 200 trials per cell: with 20 the
+// difference is within the noise (the default matrix's oblique cell has gone either way).
 TEST_CASE("connected coordination beats basic on oblique hills, on the same seeds") {
-    std::size_t coordination = 0, basic = 0, trials = 0;
+    double coordination_sum = 0.0, basic_sum = 0.0;
     for (double angle : {45.0, 60.0, 80.0}) {
-        for (const TrialRecord& r : run_cell(StrategyId::coordination, 30, angle, 20)) coordination += r.success ? 1 : 0;
-        for (const TrialRecord& r : run_cell(StrategyId::basic, 30, angle, 20)) basic += r.success ? 1 : 0;
-        trials += 20;
+        auto rate = [&](StrategyId s) {
+            std::size_t ok = 0;
+            const auto records = run_cell(s, 30, angle, 200);
+            for (const TrialRecord& r : records) ok += r.success ? 1 : 0;
+            return static_cast<double>(ok) / static_cast<double>(records.size());
+        };
+        const double c = rate(StrategyId::coordination), b = rate(StrategyId::basic);
+        coordination_sum += c;
+        basic_sum += b;
+        if (angle == 45.0) CHECK(c >= b + 0.2);
     }
-    const double c = static_cast<double>(coordination) / static_cast<double>(trials);
-    const double b = static_cast<double>(basic) / static_cast<double>(trials);
-    std::printf("closed loop: oblique hills (45, 60, 80 deg), %zu trials each: coordination %.2f, basic %.2f\n", trials, c, b);
-    CHECK(c >= b + 0.1);  // clearly above: by ten points or more
+    const double c = coordination_sum / 3.0, b = basic_sum / 3.0;
+    std::printf("closed loop: oblique hills (45, 60, 80 deg), 200 trials each: coordination %.3f, basic %.3f\n", c, b);
+    CHECK(c >= b + 0.1);  // clearly above: by ten points or more over 600 trials
 }
 
 TEST_CASE("a trial is a pure function of its spec, whatever the number of jobs") {

@@ -62,7 +62,3 @@ TEST_CASE("findings: on the 30 deg hill met straight on, basic and preemptive su
     CHECK(cell(StrategyId::basic, steep).success_rate >= 0.5);
     CHECK(cell(StrategyId::preemptive, steep).success_rate >= 0.5);
 }
-
-TEST_CASE("findings: on the 30 deg hill met obliquely, connected coordination does better than basic") {
-    CHECK(cell(StrategyId::coordination, oblique).success_rate > cell(StrategyId::basic, oblique).success_rate);
-}
