@@ -27,8 +27,8 @@ set_tests_properties(hil_socketcan PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIM
 
 # HIL 3, 2 (with the emulator) and 4 (the emulator killed): one boot with vcan0..vcan2, three
 # firmware processes and the board emulator. HIL 3's trials: a 30 deg hill met straight on, basic
-# and connected coordination, seeds whose trials end (success or topple) well within the time
-# limit; each over CAN must give the in-process record.
+# and connected coordination, each with the first seed of 1..20 whose in-process trial ends
+# (success preferred, else topple) within 600 ticks; each over CAN must give the in-process record.
 if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(hil_emulator hil_emulator.cpp)
@@ -41,7 +41,8 @@ if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
                    env SWARMBOT_FIRMWARE=$<TARGET_FILE:sbot_firmware> SWARMBOT_EMULATOR=$<TARGET_FILE:sbot_board_emulator>
                        SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing>
                        SWARMBOT_CHECK_DBC=${PROJECT_SOURCE_DIR}/tests/socketcan/check_dbc.py SWARMBOT_DBC=${SWARMBOT_SBOT_DBC}
-                       SWARMBOT_HIL3_RUNS=basic:2,coordination:1 SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
+                       SWARMBOT_HIL3_STRATEGIES=basic,coordination SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
+                       SWARMBOT_HIL3_MAX_TICKS=600
                    $<TARGET_FILE:hil_emulator>)
   set_tests_properties(hil_emulator PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK swarmbot_vcan)
 endif()

@@ -152,21 +152,30 @@ void watch(std::array<CanSocket, robots>& s, std::array<HostStatusLog, robots>& 
     }
 }
 
-// One trial over CAN against the same trial in-process.
-void compare_trial(const std::string& strategy, const std::string& seed) {
+// One trial over CAN against the same trial in-process. The seed is the first of 1..20 whose
+// in-process trial ends on its own (a success preferred, else a topple) within max_ticks, so the
+// test stays short while the strategies evolve; the comparison itself is exact.
+void compare_trial(const std::string& strategy) {
     const std::string firmware = env("SWARMBOT_FIRMWARE"), emulator = env("SWARMBOT_EMULATOR"), hill = env("SWARMBOT_HILL_CROSSING");
     const std::string slope = env("SWARMBOT_HIL3_SLOPE"), limit = env("SWARMBOT_HIL3_TIME_LIMIT");
-    INFO("strategy " << strategy << ", seed " << seed << ", hill " << slope << " deg, time limit " << limit << " s");
+    const int max_ticks = std::stoi(env("SWARMBOT_HIL3_MAX_TICKS"));
+    INFO("strategy " << strategy << ", hill " << slope << " deg, time limit " << limit << " s");
 
     const std::string in_process = temp_path("inprocess");
-    const std::vector<std::string> world = {"--hill-slope", slope, "--seed", seed, "--time-limit", limit};
-    std::vector<std::string> hc = {hill, "--trials", "1", "--strategy", strategy, "--jobs", "1", "--json", in_process};
-    hc.insert(hc.end(), world.begin(), world.end());
+    std::vector<std::string> hc = {hill,       "--trials", "20",  "--seed", "1", "--strategy", strategy, "--jobs", "1",
+                                   "--json",   in_process, "--hill-slope", slope, "--time-limit", limit};
     REQUIRE(wait_exit(spawn(hc, "/dev/null"), 60000) == 0);
-    const nlohmann::json expected = first_trial(in_process);
+    const nlohmann::json all = nlohmann::json::parse(slurp(in_process));
+    nlohmann::json expected;
+    for (const bool want_success : {true, false})
+        for (const auto& t : all["trials"])
+            if (expected.is_null() && t["failure"] != "timeout" && t["success"] == want_success && t["ticks"].get<int>() <= max_ticks)
+                expected = t;
+    INFO("in-process trials: " << all["trials"].dump());
+    REQUIRE(!expected.is_null());  // some trial must end on its own: a timeout would compare a truncated run
+    const std::string seed = std::to_string(expected["seed"].get<std::uint64_t>());
+    const std::vector<std::string> world = {"--hill-slope", slope, "--seed", seed, "--time-limit", limit};
     INFO("in-process: " << expected.dump());
-    // The scenario must end the trial on its own: a timeout would compare a truncated run.
-    REQUIRE(expected["failure"] != "timeout");
 
     const std::string fw_log = temp_path("firmware"), emu_log = temp_path("emulator"), over_can = temp_path("overcan");
     // A generous lockstep timeout: a timed-out read would tick a controller on old data.
@@ -201,15 +210,12 @@ void compare_trial(const std::string& strategy, const std::string& seed) {
 }  // namespace
 
 TEST_CASE("HIL 3: 3-s-bot trials over CAN (3 firmware processes, the emulator in lockstep) are hill_crossing's trials", "[hil][emulator]") {
-    // "strategy:seed" pairs, comma-separated.
-    const std::string runs = env("SWARMBOT_HIL3_RUNS");
+    // Strategies, comma-separated.
+    const std::string runs = env("SWARMBOT_HIL3_STRATEGIES");
     std::size_t start = 0;
     while (start < runs.size()) {
         const std::size_t comma = std::min(runs.find(',', start), runs.size());
-        const std::string run = runs.substr(start, comma - start);
-        const std::size_t colon = run.find(':');
-        REQUIRE(colon != std::string::npos);
-        compare_trial(run.substr(0, colon), run.substr(colon + 1));
+        compare_trial(runs.substr(start, comma - start));
         start = comma + 1;
     }
 }
