@@ -29,7 +29,8 @@ namespace swarmbot::mock {
 inline constexpr std::size_t camera_neighbour_capacity = 128;  // about 84 fit
 
 // Whether the segment from o to o + d passes through the disc of radius r at q (touching does
-// not count). Division-free: this runs for every LED against every nearer robot.
+// not count). Division-free. camera_reading() applies the same test inline, to the candidates
+// that may_occlude() leaves.
 inline bool segment_hits_disc(Vec2 o, Vec2 d, Vec2 q, double r) {
     const Vec2 oq = q - o;
     const double r2 = r * r * (1.0 - 1e-9);
@@ -79,8 +80,7 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
     const bool self_occlusion = w.params.sbot.camera_self_occlusion;
 
     // Robots whose ring reaches into camera range (uninitialised scratch: filled before use).
-    std::uint32_t near[camera_neighbour_capacity];
-    double near_px[camera_neighbour_capacity], near_py[camera_neighbour_capacity];  // centre
+    std::uint32_t near[camera_neighbour_capacity], near_slot[camera_neighbour_capacity];
     double near_x[camera_neighbour_capacity], near_y[camera_neighbour_capacity];    // centre - o
     double near_d2[camera_neighbour_capacity];  // squared centre distance
     double near_hx[camera_neighbour_capacity], near_hy[camera_neighbour_capacity];  // heading
@@ -93,10 +93,9 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         const double d2 = qx * qx + qy * qy;
         if (d2 >= centre_range * centre_range) return;
         near[near_count] = e.index;
+        near_slot[near_count] = static_cast<std::uint32_t>(w.grid.position_of(e));
         near_hx[near_count] = e.heading_dir.x;
         near_hy[near_count] = e.heading_dir.y;
-        near_px[near_count] = q.x;
-        near_py[near_count] = q.y;
         near_x[near_count] = qx;
         near_y[near_count] = qy;
         near_d2[near_count] = d2;
@@ -116,17 +115,19 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
     for (std::size_t a = 0; a < near_count; ++a) {
         cand_begin[a] = static_cast<std::uint16_t>(n);
         double max2 = 0.0;
-        if (near_gap[a] <= range) {  // else its ring is beyond range everywhere
+        if (!(near_gap[a] > range)) {  // else its ring is beyond range everywhere
             const ActuatorCommands& cmd = w.commands[near[a]];
-            const double c = near_hx[a], s = near_hy[a];
-            const double qx = near_px[a], qy = near_py[a];
+            const std::array<Vec2, led_count>& led = w.led_positions[near_slot[a]];
             for (std::size_t k = 0; k < led_count; ++k) {
                 if (cmd.leds[k] == Colour::off) continue;
-                const Vec2 out_dir = rotate(w.led_dirs[k], c, s);
-                const double dx = qx + out_dir.x * r - o.x, dy = qy + out_dir.y * r - o.y;
+                // led[k] = centre + out_dir * r, as WorldState::rebuild_grid() computes it.
+                const double dx = led[k].x - o.x, dy = led[k].y - o.y;
                 const double dist2 = dx * dx + dy * dy;
                 if (dist2 > range2) continue;
-                if (self_occlusion && (dx * out_dir.x + dy * out_dir.y) >= 0.0) continue;  // faces away
+                if (self_occlusion) {
+                    const Vec2 out_dir = rotate(w.led_dirs[k], near_hx[a], near_hy[a]);
+                    if ((dx * out_dir.x + dy * out_dir.y) >= 0.0) continue;  // faces away
+                }
                 cand_d2[n] = dist2;
                 led_x[n] = dx;
                 led_y[n] = dy;

@@ -110,6 +110,8 @@ public:
         }
     }
 
+    // Position in entries() of an entry passed to a for_each_near callback.
+    std::size_t position_of(const GridEntry& e) const { return static_cast<std::size_t>(&e - items_.data()); }
     // All entries in cell order (each cell's items in index order).
     const std::vector<GridEntry>& entries() const { return items_; }
     std::size_t size() const { return count_; }

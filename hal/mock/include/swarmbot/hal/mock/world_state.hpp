@@ -59,6 +59,8 @@ struct WorldState {
 
     SpatialGrid grid{};          // sensors and grippers: cells of interaction_range()
     SpatialGrid contact_grid{};  // collisions: cells of contact_range(), ~10x fewer candidates
+    // LED positions (world frame) of grid entry k (grid order), refreshed by rebuild_grid().
+    std::vector<std::array<Vec2, led_count>> led_positions;
     bool grid_dirty = true;  // robots were moved outside step() (test hooks)
     std::uint64_t tick = 0;
     Random rng{};  // world events (placement, gripper failures)
@@ -108,6 +110,18 @@ struct WorldState {
         grid.rebuild(robots.size(), [this](std::size_t i) {
             return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
         });
+        // Every robot's LED positions as of these entries, once per rebuild rather than once
+        // per observer that sees them (sized on the first rebuild, in World::create).
+        if (led_positions.size() != robots.size()) led_positions.assign(robots.size(), {});
+        const double r = radius();
+        const GridEntry* e = grid.entries().data();
+        for (std::size_t k = 0; k < robots.size(); ++k) {
+            const double c = e[k].heading_dir.x, s = e[k].heading_dir.y;
+            for (std::size_t l = 0; l < led_count; ++l) {
+                const Vec2 out_dir = rotate(led_dirs[l], c, s);
+                led_positions[k][l] = {e[k].position.x + out_dir.x * r, e[k].position.y + out_dir.y * r};
+            }
+        }
         grid_dirty = false;
     }
     void refresh_directions() {
