@@ -1,7 +1,7 @@
 # Tests of the kinematic mock backend (swarmbot::hal_mock).
 swarmbot_catch_test(test_mock_unit LABEL unit
   SOURCES test_validation.cpp test_terrain.cpp test_placement.cpp test_kinematics.cpp
-          test_gripper.cpp test_sensors.cpp test_mock_hal.cpp test_swarmbot.cpp
+          test_gripper.cpp test_sensors.cpp test_mock_hal.cpp test_swarmbot.cpp test_spatial_grid.cpp
   LIBS swarmbot::hal_mock)
 swarmbot_catch_test(test_mock_allocation LABEL unit SOURCES test_no_allocation.cpp LIBS swarmbot::hal_mock)
 swarmbot_catch_test(test_mock_integration LABEL integration
