@@ -18,6 +18,8 @@
 #include <system_error>
 #include <thread>
 
+#include "swarmbot/experiment/scenario_flags.hpp"
+
 namespace swarmbot::hill_crossing {
 
 namespace {
@@ -51,7 +53,6 @@ constexpr Accepts accepted[] = {
 constexpr std::size_t max_trials = 1000000;
 constexpr std::size_t max_jobs = 1024;
 constexpr std::size_t max_shards = 1000000;
-constexpr double max_time_limit_s = 86400.0;
 
 const char* accepts(std::string_view flag) {
     for (const Accepts& a : accepted)
@@ -66,29 +67,6 @@ CliResult fail(std::string_view flag, const std::string& problem) {
 }
 CliResult bad_value(std::string_view flag, const std::string& value) {
     return fail(flag, "'" + value + "' is not valid");
-}
-
-// A finite decimal number, the whole text (no NaN, no infinity, no trailing characters).
-std::optional<double> parse_number(const std::string& s) {
-    double v = 0.0;
-    const char* first = s.data();
-    const char* last = s.data() + s.size();
-    if (first != last && *first == '+') ++first;  // from_chars refuses a leading '+'
-    auto [end, ec] = std::from_chars(first, last, v, std::chars_format::general);
-    if (ec != std::errc{} || end != last || first == last || !std::isfinite(v)) return std::nullopt;
-    return v;
-}
-
-// A non-negative decimal integer, the whole text, at most max.
-std::optional<std::uint64_t> parse_integer(std::string_view s, std::uint64_t max) {
-    std::uint64_t v = 0;
-    const char* first = s.data();
-    const char* last = s.data() + s.size();
-    if (first != last && *first == '+') ++first;
-    if (first == last || *first < '0' || *first > '9') return std::nullopt;
-    auto [end, ec] = std::from_chars(first, last, v, 10);
-    if (ec != std::errc{} || end != last || v > max) return std::nullopt;
-    return v;
 }
 
 std::optional<std::string> check_output_path(const std::string& flag, const std::string& path) {
@@ -316,17 +294,17 @@ CliResult parse_cli(const std::vector<std::string>& args) {
 
     ex::Scenario one{};  // defaults: flat, angle 0, 3 s-bots
     if (o_slope->count() > 0) {
-        auto x = parse_number(v.hill_slope);
+        auto x = ex::parse_flag_number(v.hill_slope);
         if (!x || *x < 0.0 || *x >= ex::max_hill_slope_deg) return bad_value("--hill-slope", v.hill_slope);
         one.hill_slope_deg = *x;
     }
     if (o_angle->count() > 0) {
-        auto x = parse_number(v.hill_angle);
+        auto x = ex::parse_flag_number(v.hill_angle);
         if (!x || !ex::hill_angle_accepted(*x)) return bad_value("--hill-angle", v.hill_angle);
         one.hill_angle_deg = *x;
     }
     if (o_robots->count() > 0) {
-        auto n = parse_integer(v.robots, ex::max_robots);
+        auto n = ex::parse_flag_integer(v.robots, ex::max_robots);
         if (!n || *n < 1) return bad_value("--robots", v.robots);
         one.robots = static_cast<std::size_t>(*n);
     }
@@ -336,36 +314,36 @@ CliResult parse_cli(const std::vector<std::string>& args) {
         cfg.scenarios.assign(std::begin(ex::default_scenarios), std::end(ex::default_scenarios));
     }
     if (o_time->count() > 0) {
-        auto x = parse_number(v.time_limit);
-        if (!x || !(*x > 0.0) || *x > max_time_limit_s) return bad_value("--time-limit", v.time_limit);
+        auto x = ex::parse_flag_number(v.time_limit);
+        if (!x || !(*x > 0.0) || *x > ex::max_time_limit_s) return bad_value("--time-limit", v.time_limit);
         for (ex::Scenario& sc : cfg.scenarios) sc.time_limit_s = *x;
     }
     if (o_noise->count() > 0) {
-        auto x = parse_number(v.noise);
+        auto x = ex::parse_flag_number(v.noise);
         if (!x || *x < 0.0 || *x > 1.0) return bad_value("--noise", v.noise);
         for (ex::Scenario& sc : cfg.scenarios) sc.noise = *x;
     }
     if (o_trials->count() > 0) {
-        auto n = parse_integer(v.trials, max_trials);
+        auto n = ex::parse_flag_integer(v.trials, max_trials);
         if (!n || *n < 1) return bad_value("--trials", v.trials);
         cfg.trials_per_cell = static_cast<std::size_t>(*n);
     }
     if (o_seed->count() > 0) {
-        auto n = parse_integer(v.seed, std::numeric_limits<std::uint64_t>::max());
+        auto n = ex::parse_flag_integer(v.seed, std::numeric_limits<std::uint64_t>::max());
         if (!n) return bad_value("--seed", v.seed);
         cfg.seed = *n;
     }
     c.jobs = default_jobs();
     if (o_jobs->count() > 0) {
-        auto n = parse_integer(v.jobs, max_jobs);
+        auto n = ex::parse_flag_integer(v.jobs, max_jobs);
         if (!n || *n < 1) return bad_value("--jobs", v.jobs);
         c.jobs = static_cast<std::size_t>(*n);
     }
     if (o_shard->count() > 0) {
         const auto slash = v.shard.find('/');
         if (slash == std::string::npos) return bad_value("--shard", v.shard);
-        auto k = parse_integer(std::string_view(v.shard).substr(0, slash), max_shards);
-        auto n = parse_integer(std::string_view(v.shard).substr(slash + 1), max_shards);
+        auto k = ex::parse_flag_integer(std::string_view(v.shard).substr(0, slash), max_shards);
+        auto n = ex::parse_flag_integer(std::string_view(v.shard).substr(slash + 1), max_shards);
         if (!k || !n || *k < 1 || *n < 1 || *k > *n) return bad_value("--shard", v.shard);
         cfg.shard_k = static_cast<std::size_t>(*k);
         cfg.shard_n = static_cast<std::size_t>(*n);

@@ -24,6 +24,7 @@
 #include "swarmbot/experiment/json_record.hpp"
 #include "swarmbot/experiment/trial.hpp"
 #include "swarmbot/hal/mock/mock.hpp"
+#include "swarmbot/hal/socketcan/control_loop.hpp"
 
 namespace {
 
@@ -41,15 +42,6 @@ int can_failure(const RobotLink& link, const char* what, const socketcan::CanErr
     return 1;
 }
 
-void sleep_until(timespec& next, long period_ns) {
-    next.tv_nsec += period_ns;
-    while (next.tv_nsec >= 1000000000L) {
-        next.tv_nsec -= 1000000000L;
-        ++next.tv_sec;
-    }
-    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR && !stop_requested) {
-    }
-}
 
 bool write_json(const std::string& path, const ex::TrialRecord& rec, const board_emulator::Options& o, std::uint64_t late) {
     ex::record_json r = ex::trial_record_to_json(rec);
@@ -139,7 +131,7 @@ int run(const board_emulator::Options& o) {
         }
         if (stop_requested) break;
         if (!o.lockstep) {
-            sleep_until(next, 100000000L);
+            socketcan::sleep_until_next_period(next, 100000000L, stop_requested);
             for (std::size_t i = 0; i < n; ++i) {
                 if (links[i]->drain() == RobotLink::Wait::failed) return can_failure(*links[i], "receive failed", links[i]->error());
                 world.hal(i).write(links[i]->commands());  // the last commands received (safe until the first)
@@ -178,10 +170,6 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "sbot_board_emulator: %s\n", p.error.c_str());
         return 2;
     }
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
+    swarmbot::socketcan::on_stop_signals(on_signal);
     return run(*p.options);
 }

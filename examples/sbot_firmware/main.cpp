@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "swarmbot/controller.hpp"
+#include "swarmbot/hal/socketcan/control_loop.hpp"
 #include "swarmbot/hal/socketcan/socketcan_hal.hpp"
 #include "swarmbot/strategies.hpp"
 
@@ -29,15 +30,6 @@ struct Options {
     int lockstep_timeout_ms = 200;
 };
 
-void sleep_until(timespec& next, long period_ns) {
-    next.tv_nsec += period_ns;
-    while (next.tv_nsec >= 1000000000L) {
-        next.tv_nsec -= 1000000000L;
-        ++next.tv_sec;
-    }
-    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR && !stop_requested) {
-    }
-}
 
 template <class Strategy>
 int run(const Options& o) {
@@ -79,7 +71,7 @@ int run(const Options& o) {
             last = s;
             last_safe = controller.safe_stopped();
         }
-        if (!o.lockstep) sleep_until(next, 100000000L);
+        if (!o.lockstep) socketcan::sleep_until_next_period(next, 100000000L, stop_requested);
     }
     const HalStatus stopped = controller.stop();  // deactivate: the safe state is commanded
     const auto& m = hal.malformed();
@@ -110,11 +102,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "sbot_firmware: %s\n", e.what());
         return 2;
     }
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
+    swarmbot::socketcan::on_stop_signals(on_signal);
 
     using namespace swarmbot::strategies;
     if (o.strategy == "independent") return run<Independent>(o);
