@@ -44,6 +44,14 @@ inline void set_invitation_leds(ActuatorCommands& cmd, Morphology m, const Perce
     for (std::size_t i = led_count / 2 - 1; i <= led_count / 2 + 1; ++i) cmd.leds[i] = Colour::red;
 }
 
+// Assembly Seed and Wait: latch `gripped_by_another` once an s-bot is seen gripping this one
+// (Percepts::red_attached), then light the invitation.
+inline void invite_grips(ActuatorCommands& cmd, Morphology m, const Percepts& p, bool& gripped_by_another,
+                         bool signal_grip = false) {
+    if (p.red_attached) gripped_by_another = true;
+    set_invitation_leds(cmd, m, p, gripped_by_another, signal_grip);
+}
+
 // LEDs within 90 degrees of `bearing` get `towards`, the others `away` (Rotate's signal).
 inline void set_led_halves(ActuatorCommands& cmd, float bearing, Colour towards, Colour away) {
     for (std::size_t i = 0; i < led_count; ++i) {

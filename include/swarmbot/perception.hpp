@@ -50,7 +50,8 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
             cp.front_right = true;
             if (closeness > cp.front_right_closeness) cp.front_right_closeness = closeness;
         }
-        if (b.distance < params.gripped_led_range && std::fabs(bearing) <= params.gripped_led_sector) {
+        const bool in_gripped_region = b.distance < params.gripped_led_range && std::fabs(bearing) <= params.gripped_led_sector;
+        if (in_gripped_region) {
             cp.gripped_seen = true;
             if (bearing > 0.0f) cp.gripped_left = true;
             if (bearing < 0.0f) cp.gripped_right = true;
@@ -61,7 +62,6 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
             p.front_distance = b.distance;
         }
         if (b.colour == Colour::red) {
-            const bool in_gripped_region = b.distance < params.gripped_led_range && std::fabs(bearing) <= params.gripped_led_sector;
             const bool on_held_ring = s.gripper.connected && std::fabs(bearing) <= params.held_ring_sector;
             if (b.distance < params.attached_led_range && !on_held_ring) p.red_attached = true;
             if (s.gripper.connected && in_gripped_region) {

@@ -35,8 +35,7 @@ struct AssemblySeed {
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Parameters& prm = c.params;
-        if (c.percepts.red_attached) c.memory.gripped_by_another = true;
-        behaviours::set_invitation_leds(c.command, X::morphology, c.percepts, c.memory.gripped_by_another);
+        behaviours::invite_grips(c.command, X::morphology, c.percepts, c.memory.gripped_by_another);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
         const float elapsed = c.seconds_since(entered_at);

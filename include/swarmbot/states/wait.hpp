@@ -36,25 +36,24 @@ struct Wait {
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Percepts& p = c.percepts;
-        if (p.red_attached) c.memory.gripped_by_another = true;
         const bool signal_grip = c.tick - entered_at < static_cast<std::uint64_t>(c.params.grip_signal_ticks);
-        behaviours::set_invitation_leds(c.command, X::morphology, p, c.memory.gripped_by_another, signal_grip);
+        behaviours::invite_grips(c.command, X::morphology, p, c.memory.gripped_by_another, signal_grip);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
+        bool settled = true;
         if constexpr (X::morphology == behaviours::Morphology::linear) {
             shared_ticks = (p.gripper.connected && p.gripped_ring_shared_left) ? shared_ticks + 1 : 0;
             if (shared_ticks >= 2) {
                 ctl.template transit<SelfAssemble<X>>();
                 return;
             }
+            // Stay long enough for the grip signals to be seen, and, gripping, until the s-bot
+            // held has left Wait (it shows red again: it went dark in Wait once gripped), so a
+            // swarm-bot sets off from the lead down the chain and no follower drags a lead that
+            // still waits for an s-bot assembling out of the follower's sight.
+            const bool held_moves_on = !p.gripper.connected || p.red.gripped_seen;
+            settled = !signal_grip && held_moves_on;
         }
-        // Linear morphology: stay long enough for the grip signals to be seen, and, gripping,
-        // until the s-bot held has left Wait (it shows red again: it went dark in Wait once
-        // gripped), so a swarm-bot sets off from the lead down the chain and no follower drags
-        // a lead that still waits for an s-bot assembling out of the follower's sight.
-        const bool linear = X::morphology == behaviours::Morphology::linear;
-        const bool held_moves_on = !p.gripper.connected || p.red.gripped_seen;
-        const bool settled = !linear || (!signal_grip && held_moves_on);
         if (settled && !p.green.seen) X::leave_wait(c, ctl);
     }
 };
