@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "swarmbot/angles.hpp"
 #include "swarmbot/hal.hpp"
@@ -103,6 +104,34 @@ inline void steer_tracks_towards(ActuatorCommands& cmd, const Percepts& p, const
     cmd.left_track_speed = clamp_speed(v, prm);
     cmd.right_track_speed = clamp_speed(v, prm);
 }
+
+// Steering of a connected s-bot's tracks across ticks. A swarm-bot is one rigid body: when its
+// members start a new motion (another state, another direction) each turns its tracks by a
+// different angle, and a member that drives while the others are still turning pushes the
+// body round its centre (one end member driving alone turns a chain of three at about
+// 37 deg/s). So at the start of a new motion every member only turns its tracks, for
+// Parameters::connected_start_hold (time enough for half a turn), and then they all drive.
+// A new motion: the goal bearing jumps by more than connected_new_motion_jump from one tick to
+// the next, or the s-bot did not steer on the previous tick.
+struct TrackSteering {
+    float goal = 0.0f;              // bearing steered towards on the last steering tick
+    std::uint64_t last_tick = 0;    // that tick
+    std::uint64_t hold_until = 0;   // no driving before this tick
+    bool steered = false;           // steered at least once
+
+    void steer(ActuatorCommands& cmd, const Percepts& p, const Parameters& prm, std::uint64_t tick, float bearing,
+               float speed) {
+        const bool continuing = steered && tick == last_tick + 1 &&
+                                std::fabs(wrap_angle(bearing - goal)) <= prm.connected_new_motion_jump;
+        if (!continuing) {
+            hold_until = tick + static_cast<std::uint64_t>(std::lround(prm.connected_start_hold / prm.control_period));
+        }
+        steered = true;
+        goal = bearing;
+        last_tick = tick;
+        steer_tracks_towards(cmd, p, prm, bearing, tick < hold_until ? 0.0f : speed);
+    }
+};
 
 // Speed of Independent Phototaxis: maximum speed reduced linearly with inclination.
 inline float inclination_limited_speed(const Percepts& p, const Parameters& prm) {

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "swarmbot/behaviours.hpp"
 #include "swarmbot/hal.hpp"
 #include "swarmbot/parameters.hpp"
 #include "swarmbot/percepts.hpp"
@@ -23,6 +24,8 @@ struct Memory {
     bool hill_remembered = false;
     float hill_relative_to_light = 0.0f;
     int retreat_cycles = 0;  // lead: how many retreat-and-rotate cycles it has started
+    // A connected s-bot's track steering (behaviours::TrackSteering), across its states.
+    behaviours::TrackSteering tracks{};
 };
 
 struct ControlContext {
@@ -36,6 +39,9 @@ struct ControlContext {
     float time() const { return static_cast<float>(tick) * params.control_period; }
     // Seconds since the tick `since` (e.g. when a state was entered).
     float seconds_since(std::uint64_t since) const { return static_cast<float>(tick - since) * params.control_period; }
+    // A connected s-bot: steer the tracks towards `bearing` (turret frame) and drive at `speed`
+    // once every member can have turned its tracks (behaviours::TrackSteering).
+    void steer_connected(float bearing, float speed) { memory.tracks.steer(command, percepts, params, tick, bearing, speed); }
 };
 
 }  // namespace swarmbot

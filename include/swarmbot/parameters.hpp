@@ -17,6 +17,12 @@ struct Parameters {
     float turn_in_place_bearing = deg_to_rad(60.0f);  // beyond this error the s-bot turns on the spot
     float turret_gain = 3.0f;            // rad/s of turret rotation per rad of error
     float max_turret_speed = 1.5f;       // rad/s
+    // A connected s-bot starting a new motion turns its tracks this long before driving, so
+    // every member of the swarm-bot has turned its own (behaviours::TrackSteering): half a turn
+    // at max_turret_speed, pi / 1.5 rad/s = 2.1 s. Measured in the mock (coordination, 30 deg,
+    // 100 trials): angle 60 60 -> 67 successes, angle 80 57 -> 70; 1.0 s gave 58 and 66.
+    float connected_start_hold = 2.1f;   // s
+    float connected_new_motion_jump = deg_to_rad(30.0f);  // goal change per tick that starts a new motion
     // Independent Phototaxis reduces its maximum speed as a linear function of inclination
     // (seed): speed = max * max(min_speed_fraction, 1 - speed_reduction_per_degree * inclination_deg).
     float speed_reduction_per_degree = 0.02f;

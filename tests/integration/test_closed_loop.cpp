@@ -81,11 +81,13 @@ TEST_CASE("connected coordination beats basic on oblique hills, on the same seed
         const double c = rate(StrategyId::coordination), b = rate(StrategyId::basic);
         coordination_sum += c;
         basic_sum += b;
+        INFO("hill_angle " << angle << ": coordination " << c << ", basic " << b);
+        CHECK(c >= b + 0.1);  // clearly above at every oblique angle: ten points or more
         if (angle == 45.0) CHECK(c >= b + 0.2);
     }
     const double c = coordination_sum / 3.0, b = basic_sum / 3.0;
     std::printf("closed loop: oblique hills (45, 60, 80 deg), 200 trials each: coordination %.3f, basic %.3f\n", c, b);
-    CHECK(c >= b + 0.1);  // clearly above: by ten points or more over 600 trials
+    CHECK(c >= b + 0.15);  // and pooled over the 600 trials
 }
 
 TEST_CASE("a trial is a pure function of its spec, whatever the number of jobs") {

@@ -397,6 +397,12 @@ TEST_CASE("Connected Phototaxis: red, turret fixed, tracks rotate towards the li
     CHECK(h.command.left_track_speed == 0.0f);      // not aligned yet: does not drive
     CHECK(h.command.gripper == GripperCommand::hold);
     h.percepts.turret_angle = deg_to_rad(88.0f);
+    // Aligned, but the other members of the swarm-bot may still be turning their tracks: it
+    // drives only once the start hold has passed (behaviours::TrackSteering).
+    const int hold = static_cast<int>(std::lround(h.params.connected_start_hold / h.params.control_period));
+    h.step(hold - 1);
+    CHECK(h.command.left_track_speed == 0.0f);
+    CHECK(h.command.turret_rotation_speed > 0.0f);
     h.step();
     CHECK(h.command.left_track_speed > 0.0f);
     CHECK(h.command.left_track_speed == h.command.right_track_speed);  // straight along the tracks

@@ -129,10 +129,11 @@ TEST_CASE("Lead Anti Phototaxis: green, retreats from the light, -> Rotate after
     h.percepts = light_ahead(0.0f);
     h.percepts.turret_angle = pi;  // tracks already pointing away from the light
     const int ticks = static_cast<int>(std::lround(h.params.lead_retreat_duration / h.params.control_period));
-    h.step();
+    const int hold = static_cast<int>(std::lround(h.params.connected_start_hold / h.params.control_period));
+    h.step(hold + 1);  // a new motion: the start hold first (behaviours::TrackSteering)
     CHECK(h.all_leds(Colour::green));
     CHECK(h.command.left_track_speed > 0.0f);  // driving along the tracks, i.e. away from the light
-    h.step(ticks - 1);
+    h.step(ticks - hold - 1);
     CHECK(h.in<LeadAntiPhototaxis<C>>());
     h.step();
     CHECK(h.in<LeadRotate<C>>());
@@ -212,6 +213,15 @@ TEST_CASE("Follower Anti Phototaxis: retreats until it sees red and green in fro
     gripped_shows(h.percepts, Colour::red, Colour::green);
     h.step();
     CHECK(h.in<FollowerRotate<C>>());
+}
+
+TEST_CASE("Follower Anti Phototaxis: the gripped s-bot's blue wins -> Connected Phototaxis (our addition)") {
+    StateHarness<C> h;
+    h.start_in<FollowerAntiPhototaxis<C>>();
+    h.percepts = light_ahead();
+    gripped_shows(h.percepts, Colour::blue, Colour::blue);
+    h.step();
+    CHECK(h.in<ConnectedPhototaxis<C, FollowerRole>>());
 }
 
 TEST_CASE("Follower Rotate: red left + green right -> clockwise (move left); red right + green left -> anti-clockwise (move right)") {

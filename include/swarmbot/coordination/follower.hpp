@@ -60,7 +60,7 @@ struct FollowerResponsivePhototaxis {
             return;
         }
         if (p.light_visible) {
-            behaviours::steer_tracks_towards(c.command, p, c.params, p.light_bearing, c.params.max_track_speed);
+            c.steer_connected(p.light_bearing, c.params.max_track_speed);
         } else {
             behaviours::stop_tracks(c.command);
         }
@@ -68,21 +68,29 @@ struct FollowerResponsivePhototaxis {
 };
 
 // Anti Phototaxis (green LEDs), follower: retreat; -> Rotate on seeing red and green LEDs in front.
+// Our addition to Figure 9: blue perceived -> Connected Phototaxis, as from Responsive
+// Phototaxis. A follower that meets the hill in the same tick as the lead decides the
+// orientation is appropriate retreats while the lead (which no longer checks) advances; the
+// lead's blue, which it mimics, must win, or the two pull the swarm-bot round and it topples.
 template <class X>
 struct FollowerAntiPhototaxis {
     static constexpr const char* name = "Anti Phototaxis";
-    using transitions = hsm::transitions<FollowerRotate<X>>;
+    using transitions = hsm::transitions<FollowerRotate<X>, ConnectedPhototaxis<X, FollowerRole>>;
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
         behaviours::set_leds(c.command, Colour::green);
+        if (p.blue.seen && p.blue.distance < prm.neighbour_range) {
+            ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
+            return;
+        }
         if (p.red.gripped_seen && p.green.gripped_seen) {
             ctl.template transit<FollowerRotate<X>>();
             return;
         }
-        behaviours::steer_tracks_towards(c.command, p, prm, p.light_bearing + pi, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
+        c.steer_connected(p.light_bearing + pi, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
     }
 };
 
@@ -109,11 +117,11 @@ struct FollowerRotate {
                 return;
             case RotateInstruction::clockwise:  // seen: red left, green right; move left
                 behaviours::set_led_halves(c.command, -pi / 2, Colour::green, Colour::red);
-                behaviours::steer_tracks_towards(c.command, p, prm, pi / 2, speed);
+                c.steer_connected(pi / 2, speed);
                 return;
             case RotateInstruction::anticlockwise:  // seen: green left, red right; move right
                 behaviours::set_led_halves(c.command, pi / 2, Colour::green, Colour::red);
-                behaviours::steer_tracks_towards(c.command, p, prm, -pi / 2, speed);
+                c.steer_connected(-pi / 2, speed);
                 return;
             case RotateInstruction::none:
                 behaviours::set_led_halves(c.command, 0.0f, Colour::red, Colour::green);

@@ -77,7 +77,7 @@ struct LeadResponsivePhototaxis {
             return;
         }
         if (p.light_visible) {
-            behaviours::steer_tracks_towards(c.command, p, c.params, p.light_bearing, c.params.max_track_speed);
+            c.steer_connected(p.light_bearing, c.params.max_track_speed);
         } else {
             behaviours::stop_tracks(c.command);
         }
@@ -107,7 +107,7 @@ struct LeadAntiPhototaxis {
             ctl.template transit<LeadRotate<X>>();
             return;
         }
-        behaviours::steer_tracks_towards(c.command, p, prm, p.light_bearing + pi, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
+        c.steer_connected(p.light_bearing + pi, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
     }
 };
 
@@ -138,7 +138,7 @@ struct LeadRotate {
         // towards axis - 90 degrees; clockwise towards axis + 90 degrees.
         const float move = p.neighbour_bearing + (last_error > 0.0f ? -pi / 2 : pi / 2);
         behaviours::set_led_halves(c.command, move, Colour::green, Colour::red);
-        behaviours::steer_tracks_towards(c.command, p, prm, move, prm.max_track_speed * prm.rotate_speed_fraction);
+        c.steer_connected(move, prm.max_track_speed * prm.rotate_speed_fraction);
     }
 };
 

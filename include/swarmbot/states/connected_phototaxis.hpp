@@ -27,7 +27,7 @@ struct ConnectedPhototaxis {
             c.command.turret_rotation_speed = 0.0f;
             return;
         }
-        behaviours::steer_tracks_towards(c.command, p, c.params, p.light_bearing, c.params.max_track_speed);
+        c.steer_connected(p.light_bearing, c.params.max_track_speed);
     }
 };
 
