@@ -72,3 +72,59 @@ TEST_CASE("scenario: ridges within 5 deg of parallel to the axis, and non-finite
     CHECK(folded_hill_angle_deg(-60.0) == Approx(60.0));
     CHECK(folded_hill_angle_deg(240.0) == Approx(60.0));
 }
+
+TEST_CASE("scenario: without explicit faults the noise level maps onto the mock's faults exactly as before") {
+    // The mapping Scenario::noise documents, written out: results of runs without explicit
+    // faults must not move by a bit.
+    for (double noise : {0.0, 0.1, 0.25, 0.3, 0.7, 1.0}) {
+        INFO("noise " << noise);
+        Scenario sc{30.0, 60.0, 3, 600, noise};
+        const mock::FaultParams f = world_params(sc, 1).faults;
+        CHECK(f.camera_miss_probability == 0.1 * noise);
+        CHECK(f.accelerometer_noise_deg == 2.0 * noise);
+        CHECK(f.proximity_noise == 0.05 * noise);
+        CHECK(f.gripper_failure_probability == 0.0);
+        CHECK(f.frozen_robot == -1);
+    }
+}
+
+TEST_CASE("scenario: explicit faults reach the world alone, and combine with noise as independent errors") {
+    Scenario sc{30.0, 60.0, 3, 600, 0.0};
+    sc.faults.camera_miss_probability = 0.3;
+    sc.faults.accelerometer_noise_deg = 5.0;
+    sc.faults.proximity_noise = 0.1;
+    sc.faults.gripper_failure_probability = 0.2;
+    sc.faults.frozen_robot = 2;
+    mock::FaultParams f = world_params(sc, 1).faults;
+    CHECK(f.camera_miss_probability == 0.3);
+    CHECK(f.accelerometer_noise_deg == 5.0);
+    CHECK(f.proximity_noise == 0.1);
+    CHECK(f.gripper_failure_probability == 0.2);
+    CHECK(f.frozen_robot == 2);
+    REQUIRE(mock::World::create(world_params(sc, 1)).ok());
+
+    sc.noise = 1.0;  // misses 10 %, accelerometer 2 deg, proximity 5 % on top
+    f = world_params(sc, 1).faults;
+    CHECK(f.camera_miss_probability == Approx(1.0 - 0.9 * 0.7));
+    CHECK(f.accelerometer_noise_deg == Approx(std::sqrt(4.0 + 25.0)));
+    CHECK(f.proximity_noise == Approx(std::sqrt(0.05 * 0.05 + 0.01)));
+    CHECK(f.gripper_failure_probability == 0.2);
+    CHECK(f.frozen_robot == 2);
+
+    sc.faults.camera_miss_probability = 1.0;  // certain misses stay certain, never above 1
+    CHECK(world_params(sc, 1).faults.camera_miss_probability == 1.0);
+    // Non-finite faults are not clamped into range: the mock refuses them.
+    sc.faults.camera_miss_probability = std::nan("");
+    CHECK_FALSE(mock::World::create(world_params(sc, 1)).ok());
+}
+
+TEST_CASE("scenario: scenarios that differ only in their faults are different cells") {
+    Scenario a{30.0, 60.0, 3, 600, 0.0};
+    Scenario b = a;
+    CHECK(a == b);
+    b.faults.frozen_robot = 0;
+    CHECK_FALSE(a == b);
+    b = a;
+    b.faults.gripper_failure_probability = 0.2;
+    CHECK_FALSE(a == b);
+}

@@ -33,16 +33,18 @@ inline std::vector<TrialSpec> shard(const std::vector<TrialSpec>& all, std::size
     return out;
 }
 
-// Run every trial on `jobs` threads; records come back in the order of `specs`.
-// `progress(done, total)` is called from the calling thread's loop and worker threads alike
-// (it must be thread-safe) after each trial; it may be empty.
-inline std::vector<TrialRecord> run_trials(const std::vector<TrialSpec>& specs, std::size_t jobs,
-                                           const std::function<void(std::size_t, std::size_t)>& progress = {}) {
+// Run every trial on `jobs` threads with `run(spec, index)` (which must be thread-safe for
+// distinct indices, e.g. run_trial with a per-index observer); records come back in the order
+// of `specs`. `progress(done, total)` is called from the calling thread's loop and worker
+// threads alike (it must be thread-safe) after each trial; it may be empty.
+inline std::vector<TrialRecord> run_trials_with(const std::vector<TrialSpec>& specs, std::size_t jobs,
+                                                const std::function<TrialRecord(const TrialSpec&, std::size_t)>& run,
+                                                const std::function<void(std::size_t, std::size_t)>& progress = {}) {
     std::vector<TrialRecord> records(specs.size());
     std::atomic<std::size_t> next{0}, done{0};
     auto worker = [&] {
         for (std::size_t i = next++; i < specs.size(); i = next++) {
-            records[i] = run_trial(specs[i]);
+            records[i] = run(specs[i], i);
             const std::size_t d = ++done;
             if (progress) progress(d, specs.size());
         }
@@ -53,6 +55,13 @@ inline std::vector<TrialRecord> run_trials(const std::vector<TrialSpec>& specs, 
     worker();
     for (auto& t : threads) t.join();
     return records;
+}
+
+// run_trials_with run_trial: the experiment's trials as they are.
+inline std::vector<TrialRecord> run_trials(const std::vector<TrialSpec>& specs, std::size_t jobs,
+                                           const std::function<void(std::size_t, std::size_t)>& progress = {}) {
+    return run_trials_with(
+        specs, jobs, [](const TrialSpec& spec, std::size_t) { return run_trial(spec); }, progress);
 }
 
 }  // namespace swarmbot::experiment

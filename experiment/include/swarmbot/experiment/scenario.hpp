@@ -1,6 +1,6 @@
 #pragma once
 // What one hill-crossing trial is: a strategy, a scenario (hill slope and orientation, number
-// of s-bots, time limit, sensor noise) and a seed; and the world it runs in.
+// of s-bots, time limit, sensor noise, injected faults) and a seed; and the world it runs in.
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +41,13 @@ inline constexpr std::size_t max_robots = 1000;
 // seed timeout), and for connected coordination's retreat-and-rotate cycles, at 0.15 m/s.
 inline constexpr double default_time_limit_s = 600.0;
 
+// Field by field (mock::FaultParams has no operator==: the mock has no use for one).
+inline bool same_faults(const mock::FaultParams& a, const mock::FaultParams& b) {
+    return a.camera_miss_probability == b.camera_miss_probability && a.proximity_noise == b.proximity_noise &&
+           a.accelerometer_noise_deg == b.accelerometer_noise_deg &&
+           a.gripper_failure_probability == b.gripper_failure_probability && a.frozen_robot == b.frozen_robot;
+}
+
 struct Scenario {
     double hill_slope_deg = 0.0;  // 0 = flat ground
     double hill_angle_deg = 0.0;  // 0 = ridge met straight on, 90 = parallel to the start->light axis
@@ -49,8 +56,15 @@ struct Scenario {
     // Sensor noise level in [0, 1] mapped onto the mock's fault injection:
     // camera misses 10% * L, accelerometer noise 2 deg * L, proximity noise 5% * L.
     double noise = 0.0;
+    // Faults injected on top of `noise`, each named explicitly (fault_sweep's cells). All off by
+    // default, so a scenario without them makes the same world as before they existed.
+    // combined_faults() says how the two combine.
+    mock::FaultParams faults{};
 
-    friend bool operator==(const Scenario&, const Scenario&) = default;
+    friend bool operator==(const Scenario& a, const Scenario& b) {
+        return a.hill_slope_deg == b.hill_slope_deg && a.hill_angle_deg == b.hill_angle_deg && a.robots == b.robots &&
+               a.time_limit_s == b.time_limit_s && a.noise == b.noise && same_faults(a.faults, b.faults);
+    }
 };
 
 struct TrialSpec {
@@ -113,6 +127,23 @@ inline ArenaLayout arena_layout(const mock::WorldParams& defaults, double slope_
     return lay;
 }
 
+// How a scenario's noise level and its explicit faults make the mock's faults. They are
+// independent sources of error: a blob is missed when either misses it (1 - (1 - a)(1 - b),
+// written a + b - ab so that b = 0 gives a exactly); Gaussian errors add their variances
+// (hypot, exact when one of them is 0). Gripper failures and the frozen robot come from
+// `faults` alone. With no explicit faults this is exactly the noise mapping of Scenario::noise,
+// bit for bit, so every result without them is unchanged.
+inline mock::FaultParams combined_faults(double noise, const mock::FaultParams& explicit_faults) {
+    mock::FaultParams f = explicit_faults;
+    const double miss = 0.1 * noise;
+    const double extra = explicit_faults.camera_miss_probability;
+    const double either = miss + extra - miss * extra;
+    f.camera_miss_probability = either > 1.0 ? 1.0 : either;  // rounding only; NaN stays NaN for validate()
+    f.accelerometer_noise_deg = std::hypot(2.0 * noise, explicit_faults.accelerometer_noise_deg);
+    f.proximity_noise = std::hypot(0.05 * noise, explicit_faults.proximity_noise);
+    return f;
+}
+
 // The mock world of a trial. The world seed is the trial seed; each controller's seed is
 // swarmbot::controller_seed(trial seed, robot index).
 inline mock::WorldParams world_params(const Scenario& sc, std::uint64_t seed) {
@@ -125,9 +156,7 @@ inline mock::WorldParams world_params(const Scenario& sc, std::uint64_t seed) {
     w.hill.position = lay.hill_position;
     w.light.x = lay.light_x;
     w.arena_length = lay.arena_length;
-    w.faults.camera_miss_probability = 0.1 * sc.noise;
-    w.faults.accelerometer_noise_deg = 2.0 * sc.noise;
-    w.faults.proximity_noise = 0.05 * sc.noise;
+    w.faults = combined_faults(sc.noise, sc.faults);
     return w;
 }
 

@@ -141,9 +141,38 @@ private:
     bool done_ = false;
 };
 
+// What an in-process trial shows an observer of one robot after each tick: that controller's
+// view (the snapshot it read, its percepts, the command it wrote) and its machine's state.
+// The robot's pose is world.robot(robot).
+struct RobotTick {
+    std::size_t robot = 0;
+    const SensorSnapshot& snapshot;
+    const Percepts& percepts;
+    const ActuatorCommands& command;
+    hsm::StateId state = hsm::no_state;  // the machine's active state
+    std::size_t state_count = 0;         // states of the strategy's machine
+    bool state_is_leaf = false;          // false too when `state` is out of range
+    bool transition_chain_overflowed = false;
+    bool safe_stopped = false;           // in the fault state (Safe Stop)
+};
+
+// Reads a trial as it runs, for checks (fault_sweep's invariants). run_trial calls observe()
+// for every robot after every World::step(), before the trial's end is decided. An observer
+// only reads, so a trial's record is the same with or without one.
+class TrialObserver {
+public:
+    virtual ~TrialObserver() = default;
+    virtual void observe(const mock::World& world, const RobotTick& tick) = 0;
+
+protected:
+    TrialObserver() = default;
+    TrialObserver(const TrialObserver&) = default;
+    TrialObserver& operator=(const TrialObserver&) = default;
+};
+
 namespace detail {
 template <class Strategy>
-TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Parameters& params) {
+TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Parameters& params, TrialObserver* observer) {
     auto created = mock::World::create(world_params(spec.scenario, spec.seed));
     if (!created.ok()) return TrialTracker::invalid(spec, created.error().parameter);
     mock::World& world = created.world();
@@ -174,6 +203,16 @@ TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Param
                                                     v.leds, v.grips, v.toppled, controllers[i]->machine().active()});
             }
         }
+        if (observer != nullptr) {
+            for (std::size_t i = 0; i < n; ++i) {
+                const C& c = *controllers[i];
+                const hsm::StateId s = c.machine().active();
+                const bool in_range = s < M::state_count;
+                observer->observe(world, RobotTick{i, c.snapshot(), c.percepts(), c.command(), s, M::state_count,
+                                                   in_range && M::is_leaf(s), c.machine().transition_chain_overflowed(),
+                                                   c.safe_stopped()});
+            }
+        }
         tracker.observe(world);
     }
     int retreat_cycles = 0;
@@ -182,13 +221,17 @@ TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Param
 }
 }  // namespace detail
 
-// Run one trial. Deterministic: the same spec gives the same record, bit for bit.
-inline TrialRecord run_trial(const TrialSpec& spec, ReplayLog* replay = nullptr, const Parameters& params = Parameters{}) {
+// Run one trial. Deterministic: the same spec gives the same record, bit for bit, with or
+// without a replay log or an observer.
+inline TrialRecord run_trial(const TrialSpec& spec, ReplayLog* replay = nullptr, const Parameters& params = Parameters{},
+                             TrialObserver* observer = nullptr) {
     switch (spec.strategy) {
-        case StrategyId::independent: return detail::run_trial_with<strategies::Independent>(spec, replay, params);
-        case StrategyId::basic: return detail::run_trial_with<strategies::Basic>(spec, replay, params);
-        case StrategyId::preemptive: return detail::run_trial_with<strategies::Preemptive>(spec, replay, params);
-        case StrategyId::coordination: return detail::run_trial_with<strategies::Coordination>(spec, replay, params);
+        case StrategyId::independent:
+            return detail::run_trial_with<strategies::Independent>(spec, replay, params, observer);
+        case StrategyId::basic: return detail::run_trial_with<strategies::Basic>(spec, replay, params, observer);
+        case StrategyId::preemptive: return detail::run_trial_with<strategies::Preemptive>(spec, replay, params, observer);
+        case StrategyId::coordination:
+            return detail::run_trial_with<strategies::Coordination>(spec, replay, params, observer);
     }
     return {};
 }
