@@ -1,5 +1,5 @@
 # swarmbot's tests. Each folder registers its own tests with a CTest label:
-# unit, integration, hil, package, cross, fuzz, bench.
+# unit, integration, hil, package, cross, fuzz, bench, soak (on demand, not in the default preset).
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -18,7 +18,7 @@ function(swarmbot_catch_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${arg_LABEL})
 endfunction()
 
-foreach(dir IN ITEMS unit headers firmware mock socketcan experiment integration evolution hill_crossing package cross bench hil fuzz)
+foreach(dir IN ITEMS unit headers firmware mock socketcan experiment integration evolution hill_crossing fault_sweep package cross bench hil fuzz)
   # Backend tests only when that backend is built.
   if(dir STREQUAL "mock" AND NOT TARGET swarmbot_hal_mock)
     continue()

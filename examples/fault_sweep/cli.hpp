@@ -1,0 +1,42 @@
+#pragma once
+// fault_sweep's command line, parsed and validated before any trial runs: bad input gets one
+// line on stderr naming the argument and what it accepts, and exit status 2.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "soak.hpp"
+#include "sweep.hpp"
+
+namespace swarmbot::fault_sweep {
+
+enum class Mode { sweep, soak, help };
+
+// Exit statuses.
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_invariant_violated = 1;
+inline constexpr int exit_bad_input = 2;
+inline constexpr int exit_output_failed = 3;
+
+struct Cli {
+    Mode mode = Mode::sweep;
+    SweepConfig sweep{};
+    SoakConfig soak{};
+    std::size_t jobs = 1;
+    std::optional<std::string> json;  // checked writable
+    std::string help;                 // Mode::help: the text for stdout
+};
+
+struct CliResult {
+    std::optional<Cli> cli;
+    std::string error;  // one line, no newline
+    bool ok() const { return cli.has_value(); }
+};
+
+// The arguments after the program name. Probes the --json path for writability (creating and
+// removing a file next to it) but writes nothing else.
+CliResult parse_cli(const std::vector<std::string>& args);
+
+}  // namespace swarmbot::fault_sweep

@@ -1,0 +1,142 @@
+#include "soak.hpp"
+
+#include <cstdio>
+
+#include "swarmbot/experiment/json_record.hpp"
+#include "swarmbot/random.hpp"
+
+namespace swarmbot::fault_sweep {
+
+namespace {
+
+// Trial k's own generator seed: SplitMix64's finaliser over S and k, so neighbouring trials
+// draw unrelated scenarios (and never the streams of the controllers, seeded from S + k).
+std::uint64_t draw_seed(std::uint64_t seed, std::size_t k) {
+    std::uint64_t z = seed + 0x632BE59BD9B4E019ull * (static_cast<std::uint64_t>(k) + 1);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+// Uniform in [lo, hi) in double (Random::uniform has 24 bits: plenty for a scenario).
+double uniform(Random& rng, double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng.uniform()); }
+
+std::string format(const char* fmt, auto... args) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, fmt, args...);
+    return buf;
+}
+
+std::string outcome_row(const char* label, const OutcomeCounts& c) {
+    auto share = [&](std::size_t n) { return c.trials == 0 ? 0.0 : 100.0 * static_cast<double>(n) / static_cast<double>(c.trials); };
+    return format("%-13s %7zu %7zu (%5.1f%%) %7zu (%5.1f%%) %7zu (%5.1f%%) %7zu\n", label, c.trials, c.success,
+                  share(c.success), c.toppled, share(c.toppled), c.timeout, share(c.timeout), c.invalid);
+}
+
+json outcome_json(const OutcomeCounts& c) {
+    return json{{"trials", c.trials}, {"success", c.success}, {"toppled", c.toppled}, {"timeout", c.timeout},
+                {"invalid", c.invalid}};
+}
+
+}  // namespace
+
+ex::TrialSpec soak_trial(std::uint64_t seed, std::size_t k) {
+    Random rng(draw_seed(seed, k));
+    ex::TrialSpec spec;
+    spec.seed = seed + k;
+    spec.strategy = ex::all_strategies[rng.below(4)];
+    ex::Scenario& sc = spec.scenario;
+    sc.robots = 1 + rng.below(8);
+    sc.hill_slope_deg = rng.chance(0.2f) ? 0.0 : uniform(rng, 0.0, ex::max_hill_slope_deg);
+    sc.hill_angle_deg = uniform(rng, -ex::max_hill_angle_deg, ex::max_hill_angle_deg);
+    sc.noise = uniform(rng, 0.0, 1.0);
+    mock::FaultParams& f = sc.faults;
+    if (rng.chance(0.25f)) f.camera_miss_probability = uniform(rng, 0.0, 0.3);
+    if (rng.chance(0.25f)) f.accelerometer_noise_deg = uniform(rng, 0.0, 5.0);
+    if (rng.chance(0.25f)) f.proximity_noise = uniform(rng, 0.0, 0.1);
+    if (rng.chance(0.25f)) f.gripper_failure_probability = uniform(rng, 0.0, 0.2);
+    if (rng.chance(0.125f)) f.frozen_robot = static_cast<int>(rng.below(static_cast<std::uint32_t>(sc.robots)));
+    return spec;
+}
+
+std::vector<ex::TrialSpec> soak_trials(const SoakConfig& cfg) {
+    std::vector<ex::TrialSpec> specs;
+    specs.reserve(cfg.trials);
+    for (std::size_t k = 0; k < cfg.trials; ++k) specs.push_back(soak_trial(cfg.seed, k));
+    return specs;
+}
+
+void OutcomeCounts::add(const ex::TrialRecord& r) {
+    ++trials;
+    switch (r.failure) {
+        case ex::Failure::none: ++success; break;
+        case ex::Failure::toppled: ++toppled; break;
+        case ex::Failure::timeout: ++timeout; break;
+        case ex::Failure::invalid: ++invalid; break;
+    }
+}
+
+SoakTally soak_tally(const CheckedRun& run) {
+    SoakTally t;
+    for (std::size_t i = 0; i < run.records.size(); ++i) {
+        const ex::TrialRecord& r = run.records[i];
+        t.all.add(r);
+        t.by_strategy[static_cast<std::size_t>(r.strategy)].add(r);
+        t.ticks += r.ticks;
+        if (run.trial_wall_s[i] > t.max_trial_wall_s) {
+            t.max_trial_wall_s = run.trial_wall_s[i];
+            t.slowest = i;
+        }
+    }
+    return t;
+}
+
+std::string soak_table(const SoakConfig& cfg, const SoakTally& t, const CheckedRun& run) {
+    std::string out = format("fault_sweep --soak: %zu random trials, seed %llu, %zu jobs, wall %.1f s\n", cfg.trials,
+                             static_cast<unsigned long long>(cfg.seed), cfg.jobs, run.wall_s);
+    out += format("%-13s %7s %17s %17s %17s %7s\n", "strategy", "trials", "success", "toppled", "timeout", "invalid");
+    for (ex::StrategyId s : ex::all_strategies)
+        out += outcome_row(ex::strategy_name(s), t.by_strategy[static_cast<std::size_t>(s)]);
+    out += outcome_row("all", t.all);
+    out += format("simulated ticks: %llu (%.0f s of simulated time)\n", static_cast<unsigned long long>(t.ticks),
+                  0.1 * static_cast<double>(t.ticks));
+    if (!run.records.empty()) {
+        const ex::TrialRecord& r = run.records[t.slowest];
+        out += format("slowest trial: %.3f s wall (%s, %zu s-bots, slope %.1f, angle %.1f, seed %llu, %llu ticks, %s)\n",
+                      t.max_trial_wall_s, ex::strategy_name(r.strategy), r.scenario.robots, r.scenario.hill_slope_deg,
+                      r.scenario.hill_angle_deg, static_cast<unsigned long long>(r.seed),
+                      static_cast<unsigned long long>(r.ticks), r.success ? "success" : ex::failure_name(r.failure));
+    }
+    const InvariantCounts total = run.total();
+    out += format("invariants: %llu robot-ticks of %llu trials checked, %llu violations",
+                  static_cast<unsigned long long>(total.robot_ticks), static_cast<unsigned long long>(total.trials),
+                  static_cast<unsigned long long>(total.violations()));
+    out += total.violations() == 0 ? std::string("\n") : "; first: " + total.first_violation + "\n";
+    return out;
+}
+
+json soak_document(const SoakConfig& cfg, const SoakTally& t, const CheckedRun& run) {
+    json doc;
+    doc["config"] = json{{"program", "fault_sweep"}, {"mode", "soak"}, {"trials", cfg.trials}, {"seed", cfg.seed}};
+    doc["outcomes"] = outcome_json(t.all);
+    json by = json::array();
+    for (ex::StrategyId s : ex::all_strategies) {
+        json o = outcome_json(t.by_strategy[static_cast<std::size_t>(s)]);
+        o["strategy"] = ex::strategy_name(s);
+        by.push_back(o);
+    }
+    doc["by_strategy"] = by;
+    // Wall times vary from run to run and machine to machine; everything else is reproducible.
+    doc["timing"] = json{{"jobs", cfg.jobs},
+                         {"wall_s", run.wall_s},
+                         {"max_trial_wall_s", t.max_trial_wall_s},
+                         {"slowest_trial_seed", run.records.empty() ? json(nullptr) : json(run.records[t.slowest].seed)},
+                         {"ticks", t.ticks}};
+    doc["invariants"] = invariants_json(run.total());
+    json trials = json::array();
+    for (std::size_t i = 0; i < run.records.size(); ++i) trials.push_back(trial_json(run.records[i], run.invariants[i]));
+    doc["trials"] = trials;
+    return doc;
+}
+
+}  // namespace swarmbot::fault_sweep

@@ -1,0 +1,50 @@
+#pragma once
+// The fault sweep: strategies x fault cells x trials on the steep oblique scenario, and its
+// summary rows. Trial i of every cell uses seed S + i, so every strategy and every fault meets
+// the same starting configurations (paired comparisons) and results do not depend on --jobs.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cells.hpp"
+#include "checked_run.hpp"
+
+namespace swarmbot::fault_sweep {
+
+inline constexpr std::size_t default_trials_per_cell = 50;
+
+struct SweepConfig {
+    std::vector<ex::StrategyId> strategies{ex::StrategyId::basic, ex::StrategyId::coordination};
+    std::size_t trials_per_cell = default_trials_per_cell;
+    std::uint64_t seed = 1;
+};
+
+// In the order strategy, cell, trial index.
+std::vector<ex::TrialSpec> sweep_trials(const SweepConfig& cfg, const std::vector<FaultCell>& cells);
+
+// A success rate's 95 % Wilson score interval (sound at small n and at rates near 0 or 1).
+struct Interval {
+    double low = 0.0, high = 0.0;
+};
+Interval wilson_interval(std::size_t successes, std::size_t trials);
+
+struct CellRow {
+    ex::StrategyId strategy = ex::StrategyId::basic;
+    std::string cell;
+    bool goal = false;
+    ex::CellSummary summary{};
+    Interval success_ci{};
+    double timeout_rate = 0.0;
+    double change_vs_baseline = 0.0;  // success rate minus that of the same strategy's "none" cell
+    std::uint64_t invariant_violations = 0;
+};
+
+// One row per strategy and cell, in the order of sweep_trials.
+std::vector<CellRow> sweep_rows(const SweepConfig& cfg, const std::vector<FaultCell>& cells, const CheckedRun& run);
+
+// The goal row (coordination, goal cell), if the sweep ran coordination.
+const CellRow* goal_row(const std::vector<CellRow>& rows);
+
+}  // namespace swarmbot::fault_sweep

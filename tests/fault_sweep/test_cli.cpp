@@ -1,0 +1,106 @@
+// fault_sweep's command line: valid forms parse to the documented run (in process), --help
+// exits 0, and every bad argument exits 2 with one line on stderr that names it (as a child
+// process, so nothing runs and nothing is written).
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli.hpp"
+#include "process.hpp"
+
+using namespace swarmbot::fault_sweep;
+
+namespace {
+
+const std::string exe = FAULT_SWEEP_EXE;
+
+Cli parse_ok(const std::vector<std::string>& args) {
+    const CliResult r = parse_cli(args);
+    INFO(r.error);
+    REQUIRE(r.ok());
+    return *r.cli;
+}
+
+}  // namespace
+
+TEST_CASE("fault_sweep cli: no arguments sweeps basic and coordination, 50 trials per cell, seed 1, all cores") {
+    const Cli c = parse_ok({});
+    CHECK(c.mode == Mode::sweep);
+    CHECK(c.sweep.strategies == std::vector<ex::StrategyId>{ex::StrategyId::basic, ex::StrategyId::coordination});
+    CHECK(c.sweep.trials_per_cell == 50);
+    CHECK(c.sweep.seed == 1);
+    const unsigned cores = std::thread::hardware_concurrency();
+    CHECK(c.jobs == (cores == 0 ? 1u : cores));
+    CHECK_FALSE(c.json);
+}
+
+TEST_CASE("fault_sweep cli: flags set the sweep and the soak") {
+    const Cli c = parse_ok({"--trials", "4", "--seed", "9", "--jobs", "3", "--strategy", "coordination"});
+    CHECK(c.sweep.trials_per_cell == 4);
+    CHECK(c.sweep.seed == 9);
+    CHECK(c.jobs == 3);
+    CHECK(c.sweep.strategies == std::vector<ex::StrategyId>{ex::StrategyId::coordination});
+    CHECK(parse_ok({"--strategy", "basic"}).sweep.strategies == std::vector<ex::StrategyId>{ex::StrategyId::basic});
+    CHECK(parse_ok({"--strategy", "all"}).sweep.strategies.size() == 2);
+    const Cli s = parse_ok({"--soak", "10000", "--seed", "5", "--jobs=2"});
+    CHECK(s.mode == Mode::soak);
+    CHECK(s.soak.trials == 10000);
+    CHECK(s.soak.seed == 5);
+    CHECK(s.jobs == 2);
+    CHECK(parse_ok({"--help"}).mode == Mode::help);
+}
+
+TEST_CASE("fault_sweep cli: --help prints the usage and exits 0") {
+    for (const char* h : {"--help", "-h"}) {
+        const hc_test::Run r = hc_test::run(exe, {h});
+        CHECK(r.status == 0);
+        CHECK(r.out.find("Usage: fault_sweep") != std::string::npos);
+        CHECK(r.out.find("--soak") != std::string::npos);
+        CHECK(r.err.empty());
+    }
+}
+
+TEST_CASE("fault_sweep cli: each bad argument exits 2 with one line naming it, and writes nothing") {
+    hc_test::ScratchDir dir;
+    const std::string out = dir.file("out.json");
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--trials"}, "--trials"},
+        {{"--trials", "0"}, "--trials"},
+        {{"--trials", "x"}, "--trials"},
+        {{"--trials", "100001"}, "--trials"},
+        {{"--trials", "1e3"}, "--trials"},
+        {{"--trials=", "--json", out}, "--trials"},
+        {{"--trials", "3", "--trials", "4"}, "--trials"},
+        {{"--seed", "-1"}, "--seed"},
+        {{"--seed", "18446744073709551616"}, "--seed"},
+        {{"--seed", "nan"}, "--seed"},
+        {{"--jobs", "0"}, "--jobs"},
+        {{"--jobs", "1025"}, "--jobs"},
+        {{"--strategy", "preemptive"}, "--strategy"},
+        {{"--strategy", ""}, "--strategy"},
+        {{"--soak", "0"}, "--soak"},
+        {{"--soak", "inf"}, "--soak"},
+        {{"--soak", "5", "--trials", "3"}, "--trials"},
+        {{"--soak", "5", "--strategy", "basic"}, "--strategy"},
+        {{"--json"}, "--json"},
+        {{"--json", dir.file("missing/out.json")}, "--json"},
+        {{"--json", dir.path.string()}, "--json"},
+        {{"--json", ""}, "--json"},
+        {{"--bogus"}, "--bogus"},
+        {{"--trials", "2", "stray"}, "stray"},
+    };
+    for (const auto& [args, named] : cases) {
+        std::string shown;
+        for (const std::string& a : args) shown += "[" + a + "] ";
+        INFO(shown);
+        const hc_test::Run r = hc_test::run(exe, args);
+        CHECK(r.status == 2);
+        CHECK(hc_test::count_lines(r.err) == 1);
+        CHECK(r.err.rfind("fault_sweep: ", 0) == 0);
+        CHECK(r.err.find(named) != std::string::npos);
+        CHECK(r.out.empty());
+    }
+    CHECK(dir.entries().empty());
+}
