@@ -16,7 +16,7 @@ InvariantCounts CheckedRun::total() const {
     return sum;
 }
 
-CheckedRun run_checked(const std::vector<ex::TrialSpec>& specs, std::size_t jobs,
+CheckedRun run_checked(const std::vector<ex::TrialSpec>& specs, std::size_t jobs, RefusedWorlds refused,
                        const std::function<void(std::size_t, std::size_t)>& progress) {
     CheckedRun run;
     run.invariants.resize(specs.size());
@@ -25,9 +25,9 @@ CheckedRun run_checked(const std::vector<ex::TrialSpec>& specs, std::size_t jobs
     // Each index is written by the one worker that runs it, so no locking is needed.
     run.records = ex::run_trials_with(
         specs, jobs,
-        [&run](const ex::TrialSpec& spec, std::size_t i) {
+        [&run, refused](const ex::TrialSpec& spec, std::size_t i) {
             const auto t0 = std::chrono::steady_clock::now();
-            InvariantChecker checker(spec);
+            InvariantChecker checker(spec, refused);
             const ex::TrialRecord rec = ex::run_trial(spec, nullptr, Parameters{}, &checker);
             run.invariants[i] = checker.finish(rec);
             run.trial_wall_s[i] = seconds_since(t0);

@@ -19,7 +19,7 @@ struct CheckedRun {
 };
 
 // `progress(done, total)` as for ex::run_trials (thread-safe; may be empty).
-CheckedRun run_checked(const std::vector<ex::TrialSpec>& specs, std::size_t jobs,
+CheckedRun run_checked(const std::vector<ex::TrialSpec>& specs, std::size_t jobs, RefusedWorlds refused,
                        const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 }  // namespace swarmbot::fault_sweep

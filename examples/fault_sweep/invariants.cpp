@@ -119,6 +119,7 @@ void InvariantCounts::add(const InvariantCounts& o) {
     undefined_state += o.undefined_state;
     unended_trials += o.unended_trials;
     safe_stop_ticks += o.safe_stop_ticks;
+    refused_worlds += o.refused_worlds;
     if (first_violation.empty()) first_violation = o.first_violation;
 }
 
@@ -142,6 +143,11 @@ void InvariantChecker::observe(const mock::World& world, const ex::RobotTick& t)
 
 InvariantCounts InvariantChecker::finish(const ex::TrialRecord& record) {
     ++counts_.trials;
+    const bool refused = record.failure == ex::Failure::invalid && record.ticks == 0 && counts_.robot_ticks == 0;
+    if (refused && refused_ == RefusedWorlds::counted) {
+        ++counts_.refused_worlds;
+        return counts_;
+    }
     const std::uint64_t limit = ex::TrialTracker::tick_limit(spec_.scenario);
     if (auto e = check_trial_end(record, limit)) violated(counts_.unended_trials, record.ticks, 0, "trial end: " + *e);
     return counts_;

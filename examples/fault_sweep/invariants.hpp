@@ -35,6 +35,7 @@ struct InvariantCounts {
     std::uint64_t undefined_state = 0;
     std::uint64_t unended_trials = 0;    // not success / toppled / timeout, or past the tick limit
     std::uint64_t safe_stop_ticks = 0;   // not a violation: robot-ticks in Safe Stop (stale or faulty data)
+    std::uint64_t refused_worlds = 0;    // not a violation under RefusedWorlds::counted (see there)
     std::string first_violation;         // where and what, empty when none
 
     std::uint64_t violations() const {
@@ -45,10 +46,18 @@ struct InvariantCounts {
     void add(const InvariantCounts& other);
 };
 
+// What a trial whose world the mock refused to create (Failure::invalid, no tick run) is.
+// The sweep's cells are fixed, valid scenarios: there it is a violation. The soak draws random
+// scenarios within the front ends' documented ranges; a world refused there is the mock's
+// validation saying no, cleanly, before anything ran: not a crash, NaN or hang, so it is
+// counted as a failure reason of its own (and reported) instead.
+enum class RefusedWorlds { violation, counted };
+
 // Checks one trial as it runs (give it to ex::run_trial), then its end (finish()).
 class InvariantChecker final : public ex::TrialObserver {
 public:
-    explicit InvariantChecker(const ex::TrialSpec& spec) : spec_(spec) {}
+    explicit InvariantChecker(const ex::TrialSpec& spec, RefusedWorlds refused = RefusedWorlds::violation)
+        : spec_(spec), refused_(refused) {}
     void observe(const mock::World& world, const ex::RobotTick& tick) override;
     // Checks the record and returns the trial's counts.
     InvariantCounts finish(const ex::TrialRecord& record);
@@ -58,6 +67,7 @@ private:
     void violated(std::uint64_t& counter, std::uint64_t tick, std::size_t robot, const std::string& what);
 
     ex::TrialSpec spec_;
+    RefusedWorlds refused_;
     InvariantCounts counts_{};
 };
 

@@ -25,9 +25,9 @@ int write_json(const std::optional<std::string>& path, const json& doc) {
     return exit_ok;
 }
 
-CheckedRun run_with_progress(const std::vector<ex::TrialSpec>& specs, std::size_t jobs) {
+CheckedRun run_with_progress(const std::vector<ex::TrialSpec>& specs, std::size_t jobs, RefusedWorlds refused) {
     swarmbot::hill_crossing::ProgressBar bar(swarmbot::hill_crossing::ProgressBar::stderr_is_terminal());
-    CheckedRun run = run_checked(specs, jobs, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+    CheckedRun run = run_checked(specs, jobs, refused, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
     bar.finish();
     return run;
 }
@@ -42,7 +42,7 @@ int finish(const std::string& table, const InvariantCounts& total, const std::op
 
 int sweep(const Cli& cli) {
     const std::vector<FaultCell> cells = fault_cells();
-    const CheckedRun run = run_with_progress(sweep_trials(cli.sweep, cells), cli.jobs);
+    const CheckedRun run = run_with_progress(sweep_trials(cli.sweep, cells), cli.jobs, RefusedWorlds::violation);
     const std::vector<CellRow> rows = sweep_rows(cli.sweep, cells, run);
     const InvariantCounts total = run.total();
     return finish(sweep_table(cli.sweep, rows, total), total, cli.json,
@@ -50,7 +50,7 @@ int sweep(const Cli& cli) {
 }
 
 int soak(const Cli& cli) {
-    const CheckedRun run = run_with_progress(soak_trials(cli.soak), cli.jobs);
+    const CheckedRun run = run_with_progress(soak_trials(cli.soak), cli.jobs, RefusedWorlds::counted);
     const SoakTally tally = soak_tally(run);
     return finish(soak_table(cli.soak, tally, run), run.total(), cli.json,
                   cli.json ? soak_document(cli.soak, tally, run) : json());

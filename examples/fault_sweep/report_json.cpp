@@ -24,6 +24,7 @@ json invariants_json(const InvariantCounts& c) {
                 {"undefined_state", c.undefined_state},
                 {"unended_trials", c.unended_trials},
                 {"safe_stop_robot_ticks", c.safe_stop_ticks},
+                {"refused_worlds", c.refused_worlds},
                 {"first_violation", c.first_violation.empty() ? json(nullptr) : json(c.first_violation)}};
 }
 

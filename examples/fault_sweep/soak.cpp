@@ -112,6 +112,15 @@ std::string soak_table(const SoakConfig& cfg, const SoakTally& t, const CheckedR
                   static_cast<unsigned long long>(total.robot_ticks), static_cast<unsigned long long>(total.trials),
                   static_cast<unsigned long long>(total.violations()));
     out += total.violations() == 0 ? std::string("\n") : "; first: " + total.first_violation + "\n";
+    // Worlds the mock refused (counted as "invalid", not as violations): shown, never hidden,
+    // since a drawn scenario is within the documented flag ranges and so should have run.
+    std::size_t shown = 0;
+    for (const ex::TrialRecord& r : run.records) {
+        if (r.failure != ex::Failure::invalid || shown++ == 5) continue;
+        out += format("refused world: %s seed %llu: slope %.6g deg, angle %.6g deg, %zu s-bots: %s\n",
+                      ex::strategy_name(r.strategy), static_cast<unsigned long long>(r.seed), r.scenario.hill_slope_deg,
+                      r.scenario.hill_angle_deg, r.scenario.robots, r.error != nullptr ? r.error : "?");
+    }
     return out;
 }
 

@@ -9,6 +9,8 @@
 // [0, 1]; and, each with probability 1/4, an explicit fault at a level uniform up to the
 // sweep's highest (camera misses 30 %, accelerometer 5 deg, proximity 10 %, gripper 20 %);
 // with probability 1/8 one random s-bot frozen. Default time limit (600 s).
+// A drawn scenario whose world the mock refuses to build ends as "invalid" before any tick: it
+// is counted and listed (RefusedWorlds::counted), not taken for a crash.
 
 #include <array>
 #include <cstddef>

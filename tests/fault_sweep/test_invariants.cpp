@@ -193,3 +193,24 @@ TEST_CASE("invariants: counts add up across trials, keeping the first violation 
     CHECK(sum.violations() == 1);
     CHECK(sum.first_violation == "b");
 }
+
+TEST_CASE("invariants: a refused world is a violation in the sweep and a counted failure reason in the soak") {
+    ex::TrialSpec spec;
+    ex::TrialRecord refused;
+    refused.failure = ex::Failure::invalid;
+    refused.error = "arena_length";
+    InvariantChecker sweep(spec);
+    CHECK(sweep.finish(refused).unended_trials == 1);
+
+    InvariantChecker soak(spec, RefusedWorlds::counted);
+    const InvariantCounts c = soak.finish(refused);
+    CHECK(c.violations() == 0);
+    CHECK(c.refused_worlds == 1);
+
+    // Only a world refused before any tick: an invalid record after ticks ran still violates.
+    InvariantChecker late(spec, RefusedWorlds::counted);
+    TickData d;
+    mock::World world = sweep_world();
+    late.observe(world, d.tick());
+    CHECK(late.finish(refused).unended_trials == 1);
+}

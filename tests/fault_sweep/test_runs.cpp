@@ -131,7 +131,7 @@ TEST_CASE("fault_sweep runs: run_checked checks every robot-tick of every trial"
     SweepConfig cfg;
     cfg.trials_per_cell = 1;
     const auto specs = sweep_trials(cfg, fault_cells());
-    const CheckedRun run = run_checked(specs, 2);
+    const CheckedRun run = run_checked(specs, 2, RefusedWorlds::violation);
     REQUIRE(run.records.size() == specs.size());
     std::uint64_t ticks = 0;
     for (std::size_t i = 0; i < specs.size(); ++i) {
