@@ -46,3 +46,31 @@ if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
                    $<TARGET_FILE:hil_emulator>)
   set_tests_properties(hil_emulator PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK swarmbot_vcan)
 endif()
+
+# HIL memory check (label hil): HIL 3 again (one trial, connected coordination: the largest
+# machine; about 90 s, as memcheck in user-mode Linux takes some 250 ms per tick), every firmware
+# process and the board emulator run
+# under Valgrind memcheck (invalid reads and writes, uses of uninitialised values, and leaks,
+# definite and indirect), each exiting with status 99 on any error, which HIL 3 checks (every
+# firmware must exit 0 after SIGTERM, the emulator 0 at the end of its trial). Why Valgrind and
+# not LeakSanitizer: inside user-mode Linux a process has 512 GiB of address space, and both
+# sanitizer runtimes map fixed ranges above it (ASan's shadow at 0x7fff8000 collides with the
+# guest's mappings; the LSan/ASan allocator wants 0x600000000000), so they abort at start-up.
+find_program(SWARMBOT_VALGRIND valgrind)
+if(SWARMBOT_VALGRIND AND TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
+  set(memcheck_dir "${CMAKE_CURRENT_BINARY_DIR}/memcheck")
+  set(memcheck "${SWARMBOT_VALGRIND} --quiet --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect")
+  foreach(program IN ITEMS sbot_firmware sbot_board_emulator)
+    file(GENERATE OUTPUT "${memcheck_dir}/${program}"
+         CONTENT "#!/bin/sh\n# ${program} under Valgrind memcheck (tests/hil/CMakeLists.txt).\nexec ${memcheck} $<TARGET_FILE:${program}> \"$@\"\n"
+         FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  endforeach()
+  add_test(NAME hil_memcheck
+           COMMAND ${SWARMBOT_UML_RUN} --vcan 3 --timeout 500 --mem 1536M --
+                   env SWARMBOT_FIRMWARE=${memcheck_dir}/sbot_firmware SWARMBOT_EMULATOR=${memcheck_dir}/sbot_board_emulator
+                       SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing>
+                       SWARMBOT_HIL3_STRATEGIES=coordination SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
+                       SWARMBOT_HIL3_MAX_TICKS=600
+                   $<TARGET_FILE:hil_emulator> "HIL 3*")
+  set_tests_properties(hil_memcheck PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 540 RESOURCE_LOCK swarmbot_vcan)
+endif()
