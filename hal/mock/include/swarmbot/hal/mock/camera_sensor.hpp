@@ -69,7 +69,10 @@ inline bool may_occlude(double ax, double ay, double a2, double bx, double by, d
 // the noise draws) is exactly that of testing every candidate against every neighbour in rank
 // order: occlusion does not depend on the order, and dropping hidden candidates keeps the
 // relative order of the others.
-inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& out, Random& noise) {
+// `near`, when given, holds the entries within WorldState::sensor_range() of robot i
+// (MockHAL::read gathers them once for all sensors).
+inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& out, Random& noise,
+                           const NearbyEntries* near_entries = nullptr) {
     const RobotState& self = w.robots[i];
     const Vec2 o = self.position;
     const double r = w.radius();
@@ -86,7 +89,7 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
     double near_hx[camera_neighbour_capacity], near_hy[camera_neighbour_capacity];  // heading
     double near_gap[camera_neighbour_capacity];  // centre distance - radius
     std::size_t near_count = 0;
-    w.grid.for_each_near(o, [&](const GridEntry& e) {
+    w.grid.for_each_nearby(near_entries, o, [&](const GridEntry& e) {
         if (e.index == i || near_count == camera_neighbour_capacity) return;
         const Vec2 q = e.position;
         const double qx = q.x - o.x, qy = q.y - o.y;
@@ -188,10 +191,14 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
     const std::size_t need = miss > 0.0 ? m : (m < max_blobs ? m : max_blobs);
     std::uint16_t order[cap];
     if (m <= 64) {
-        // Padded to whole blocks of 8 with keys above any real one (squared distances are far
-        // below float bit pattern 0x7fffffff), so the counting loop vectorises.
-        std::int32_t key[64];
-        const std::size_t padded = (m + 7) & ~std::size_t{7};
+        // Ranks are counted a block of 24 candidates at a time (the usual count fits one
+        // block): each key[j] is compared with the whole block at once and the counts stay in
+        // vector registers (no per-candidate horizontal sum). The block is padded with keys
+        // above any real one (squared distances are far below float bit pattern 0x7fffffff);
+        // the padding's counts are not used.
+        constexpr std::size_t block = 24;
+        std::int32_t key[72];  // 64 rounded up to whole blocks
+        const std::size_t padded = (m + block - 1) / block * block;
         for (std::size_t v = 0; v < m; ++v) {
             const float f = static_cast<float>(cand_d2[visible[v]]);
             std::int32_t bits;
@@ -199,12 +206,15 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
             key[v] = (bits & ~std::int32_t{63}) | static_cast<std::int32_t>(v);
         }
         for (std::size_t v = m; v < padded; ++v) key[v] = std::numeric_limits<std::int32_t>::max();
-        for (std::size_t v = 0; v < m; ++v) {
-            const std::int32_t kv = key[v];
-            std::int32_t rank = 0;
-            for (std::size_t j0 = 0; j0 < padded; j0 += 8)
-                for (std::size_t j = j0; j < j0 + 8; ++j) rank += key[j] < kv ? 1 : 0;
-            if (static_cast<std::size_t>(rank) < need) order[rank] = visible[v];
+        for (std::size_t v0 = 0; v0 < padded; v0 += block) {
+            std::int32_t rank[block] = {};
+            for (std::size_t j = 0; j < m; ++j) {
+                const std::int32_t kj = key[j];
+                for (std::size_t l = 0; l < block; ++l) rank[l] += kj < key[v0 + l] ? 1 : 0;
+            }
+            const std::size_t lanes = m - v0 < block ? m - v0 : block;
+            for (std::size_t l = 0; l < lanes; ++l)
+                if (static_cast<std::size_t>(rank[l]) < need) order[rank[l]] = visible[v0 + l];
         }
     } else {
         // Same order with a wider index field.

@@ -38,13 +38,14 @@ inline bool ring_between_jaws(const WorldState& w, std::size_t i, std::size_t j)
 }
 
 // The robot whose ring is between robot i's jaws (nearest; lowest index on ties), or -1.
-// Needs a current grid.
-inline std::int32_t robot_in_jaws(const WorldState& w, std::size_t i) {
+// Needs a current grid. `near`, when given, holds the entries within
+// WorldState::sensor_range() of robot i.
+inline std::int32_t robot_in_jaws(const WorldState& w, std::size_t i, const NearbyEntries* near = nullptr) {
     std::int32_t best = -1;
     double best_d2 = 0.0;
     const Vec2 p = w.robots[i].position;
     const double reach = 2.0 * w.radius() + w.params.sbot.gripper_reach;
-    w.grid.for_each_near(p, [&](const GridEntry& e) {
+    w.grid.for_each_nearby(near, p, [&](const GridEntry& e) {
         if ((e.position - p).norm2() > reach * reach) return;  // cheap reject (entries are current)
         const std::size_t j = e.index;
         if (!ring_between_jaws(w, i, j)) return;
@@ -57,12 +58,12 @@ inline std::int32_t robot_in_jaws(const WorldState& w, std::size_t i) {
     return best;
 }
 
-inline GripperReading gripper_reading(const WorldState& w, std::size_t i) {
+inline GripperReading gripper_reading(const WorldState& w, std::size_t i, const NearbyEntries* near = nullptr) {
     const RobotState& r = w.robots[i];
     GripperReading g;
     g.aperture = static_cast<float>(r.aperture);
     g.connected = r.grips >= 0;
-    g.object_between_jaws = g.connected || robot_in_jaws(w, i) >= 0;
+    g.object_between_jaws = g.connected || robot_in_jaws(w, i, near) >= 0;
     return g;
 }
 

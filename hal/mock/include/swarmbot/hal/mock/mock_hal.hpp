@@ -67,10 +67,13 @@ public:
         WorldState& w = *world_;
         w.ensure_grid();
         const RobotState& r = w.robots[index_];
-        snapshot.proximity = proximity_readings(w, index_, noise_);
-        camera_reading(w, index_, snapshot.camera, noise_);
+        // The neighbours, gathered once for the three sensors that look at them.
+        NearbyEntries near;
+        w.grid.gather_near(r.position, w.sensor_range(), index_, near);
+        snapshot.proximity = proximity_readings(w, index_, noise_, &near);
+        camera_reading(w, index_, snapshot.camera, noise_, &near);
         snapshot.accelerometer = accelerometer_reading(w, index_, noise_);
-        snapshot.gripper = gripper_reading(w, index_);
+        snapshot.gripper = gripper_reading(w, index_, &near);
         snapshot.turret_angle = static_cast<float>(r.track_angle);
         snapshot.left_track_speed = r.measured_left;
         snapshot.right_track_speed = r.measured_right;

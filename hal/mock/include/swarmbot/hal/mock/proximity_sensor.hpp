@@ -48,8 +48,10 @@ inline double cone_distance_to_wall(Vec2 u, double ch, double sh, Vec2 n, double
     return c > 0.0 ? d / c : none;
 }
 
-// Distance (m) each sensor of robot i sees, proximity_range when nothing is in range.
-inline std::array<float, proximity_sensor_count> proximity_distances(const WorldState& w, std::size_t i) {
+// Distance (m) each sensor of robot i sees, proximity_range when nothing is in range. `near`,
+// when given, holds the entries within WorldState::sensor_range() of robot i.
+inline std::array<float, proximity_sensor_count> proximity_distances(const WorldState& w, std::size_t i,
+                                                                     const NearbyEntries* near = nullptr) {
     const double none = static_cast<double>(proximity_range);
     const double r = w.radius();
     const double ch = w.cone_cos, sh = w.cone_sin;
@@ -86,7 +88,7 @@ inline std::array<float, proximity_sensor_count> proximity_distances(const World
     // dir[k] . (q - p) >= D cos(h + asin(r / D)) = cos h sqrt(D^2 - r^2) - sin h r. Sensors
     // failing that (with a margin far above rounding) would return `none`; they are not asked.
     const double reach = 2.0 * r + none;
-    w.grid.for_each_near(self.position, [&](const GridEntry& e) {
+    w.grid.for_each_nearby(near, self.position, [&](const GridEntry& e) {
         if (e.index == i) return;
         const Vec2 q = e.position;
         const Vec2 v0 = q - self.position;
@@ -107,8 +109,9 @@ inline std::array<float, proximity_sensor_count> proximity_distances(const World
 
 // Raw readings (0..8191) of robot i's sensors; `noise` draws the optional noise.
 inline std::array<std::uint16_t, proximity_sensor_count> proximity_readings(const WorldState& w, std::size_t i,
-                                                                            Random& noise) {
-    const auto dist = proximity_distances(w, i);
+                                                                            Random& noise,
+                                                                            const NearbyEntries* near = nullptr) {
+    const auto dist = proximity_distances(w, i, near);
     const double sigma = w.params.faults.proximity_noise;
     std::array<std::uint16_t, proximity_sensor_count> raw{};
     for (std::size_t k = 0; k < proximity_sensor_count; ++k) {

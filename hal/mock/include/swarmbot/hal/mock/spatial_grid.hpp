@@ -13,7 +13,9 @@
 // index instead, and each cell's start is then written in runs (plain stores, no dependency
 // chain). Both sorts are stable, so the order is the same. When no item changed cell since the
 // last rebuild (the collision passes within one substep move robots by millimetres), the order
-// is kept and only the entries are refreshed.
+// is kept and only the entries are refreshed; when a few did (a large swarm: some robot always
+// crosses a cell edge), the previous order is finished by an insertion sort (nearly sorted
+// already), which yields the same order as the full sorts: (cell, index) is a total order.
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +37,17 @@ struct GridEntry {
     std::uint32_t body = 0;
 };
 
+// The entries of a grid within some range of a point, gathered once so that several queries
+// around the same point (one robot's sensors in MockHAL::read) each walk this short list instead
+// of the 3 x 3 cells. In grid order, like for_each_near(). Not complete when more entries were in
+// range than it holds: queries then walk the cells themselves (for_each_nearby()).
+struct NearbyEntries {
+    static constexpr std::size_t capacity = 256;  // about 110 bodies fit within the sensor range
+    const GridEntry* entry[capacity];  // filled up to count (no initialisation needed)
+    std::size_t count = 0;
+    bool complete = false;
+};
+
 class SpatialGrid {
 public:
     void configure(double length, double width, double cell_size, std::size_t capacity) {
@@ -42,6 +55,8 @@ public:
         inv_cell_ = 1.0 / cell_size;
         nx_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / cell_size)));
         ny_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(width / cell_size)));
+        nx_d_ = static_cast<double>(nx_);
+        ny_d_ = static_cast<double>(ny_);
         const std::size_t cells = nx_ * ny_;
         start_.assign(cells + 1, 0);
         items_.assign(capacity, GridEntry{});
@@ -66,19 +81,27 @@ public:
     template <class EntryOf>
     void rebuild(std::size_t n, EntryOf&& entry) {
         if (built_ && n == count_) {
-            // Same cells as last time: same order, fresh entries.
-            std::size_t i = 0;
-            for (; i < n; ++i) {
+            // Fresh entries in place (right if no item changed cell) and every item's new cell.
+            bool moved = false;
+            for (std::size_t i = 0; i < n; ++i) {
                 const GridEntry e = entry(i);
-                if (static_cast<std::uint32_t>(cell_index(e.position)) != cell_of_[i]) break;
+                const auto c = static_cast<std::uint32_t>(cell_index(e.position));
+                moved |= c != cell_of_[i];
+                cell_of_[i] = c;
                 items_[slot_[i]] = e;
             }
-            if (i == n) return;
+            if (!moved) return;  // same cells: same order
+            // The previous order is sorted by the old cells; robots move little between
+            // rebuilds, so it is nearly sorted by the new ones and an insertion sort finishes
+            // it in about n steps. Past a budget of moves (items moved far) it gives up and
+            // the full sort below starts from scratch.
+            if (!sort_insertion(n, 4 * n + 64)) sort_full(n);
+        } else {
+            count_ = n;
+            built_ = true;
+            for (std::size_t i = 0; i < n; ++i) cell_of_[i] = static_cast<std::uint32_t>(cell_index(entry(i).position));
+            sort_full(n);
         }
-        count_ = n;
-        built_ = true;
-        for (std::size_t i = 0; i < n; ++i) cell_of_[i] = static_cast<std::uint32_t>(cell_index(entry(i).position));
-        if (counting_) sort_counting(n); else sort_radix(n);
         // order_[k] is the item in position k; start_[c] the first position of cell c or after.
         std::size_t next_cell = 0;
         for (std::size_t k = 0; k < n; ++k) {
@@ -110,6 +133,37 @@ public:
         }
     }
 
+    // Gathers into `out` the entries within `range` of p (squared distance <= range^2, computed
+    // as (q - p).norm2()), other than item `exclude`; range <= cell_size().
+    void gather_near(Vec2 p, double range, std::size_t exclude, NearbyEntries& out) const {
+        const double range2 = range * range;
+        std::size_t count = 0;
+        bool complete = true;
+        for_each_near(p, [&](const GridEntry& e) {
+            const double dx = e.position.x - p.x, dy = e.position.y - p.y;
+            if (e.index == exclude || !(dx * dx + dy * dy <= range2)) return;
+            if (count == NearbyEntries::capacity) {
+                complete = false;
+                return;
+            }
+            out.entry[count++] = &e;
+        });
+        out.count = count;
+        out.complete = complete;
+    }
+
+    // Calls f(entry) for the entries of `near` when it is given and complete (a query around its
+    // point within its range), else for every entry for_each_near(p) visits: either way every
+    // entry within that range of p is visited, in grid order.
+    template <class F>
+    void for_each_nearby(const NearbyEntries* near, Vec2 p, F&& f) const {
+        if (near != nullptr && near->complete) {
+            for (std::size_t k = 0; k < near->count; ++k) f(*near->entry[k]);
+        } else {
+            for_each_near(p, f);
+        }
+    }
+
     // Position in entries() of an entry passed to a for_each_near callback.
     std::size_t position_of(const GridEntry& e) const { return static_cast<std::size_t>(&e - items_.data()); }
     // All entries in cell order (each cell's items in index order).
@@ -122,6 +176,31 @@ public:
 private:
     static constexpr unsigned radix_bits = 11;
     static constexpr std::size_t radix_buckets = std::size_t{1} << radix_bits;
+
+    // Each of these sorts [0, n) into order_ by (cell_of_, index): a total order, so they
+    // give the same result.
+    void sort_full(std::size_t n) {
+        if (counting_) sort_counting(n); else sort_radix(n);
+    }
+
+    // Insertion sort of order_ (a permutation of [0, n)) in place; false, leaving order_
+    // some permutation, once more than `budget` items have been shifted.
+    bool sort_insertion(std::size_t n, std::size_t budget) {
+        auto key = [this](std::uint32_t i) { return (static_cast<std::uint64_t>(cell_of_[i]) << 32) | i; };
+        std::size_t moves = 0;
+        for (std::size_t k = 1; k < n; ++k) {
+            const std::uint32_t item = order_[k];
+            const std::uint64_t kk = key(item);
+            std::size_t p = k;
+            while (p > 0 && key(order_[p - 1]) > kk) {
+                order_[p] = order_[p - 1];
+                --p;
+                if (++moves > budget) return false;
+            }
+            order_[p] = item;
+        }
+        return true;
+    }
 
     // Stable counting sort of [0, n) by cell_of_ into order_.
     void sort_counting(std::size_t n) {
@@ -152,22 +231,26 @@ private:
         }
     }
 
+    // Clamped cell coordinate. v >= nx (an integer, exact as a double) exactly when its
+    // truncation is, so clamping before the conversion gives the same cell; converting through
+    // int64 (v < nx here) is a single instruction where the unsigned conversion is not.
     std::size_t cx(double x) const {
-        double v = x * inv_cell_;
+        const double v = x * inv_cell_;
         if (!(v > 0.0)) return 0;  // also NaN
-        auto i = static_cast<std::size_t>(v);
-        return i >= nx_ ? nx_ - 1 : i;
+        if (v >= nx_d_) return nx_ - 1;
+        return static_cast<std::size_t>(static_cast<std::int64_t>(v));
     }
     std::size_t cy(double y) const {
-        double v = y * inv_cell_;
+        const double v = y * inv_cell_;
         if (!(v > 0.0)) return 0;
-        auto i = static_cast<std::size_t>(v);
-        return i >= ny_ ? ny_ - 1 : i;
+        if (v >= ny_d_) return ny_ - 1;
+        return static_cast<std::size_t>(static_cast<std::int64_t>(v));
     }
 
     double cell_ = 1.0;
     double inv_cell_ = 1.0;
     std::size_t nx_ = 1, ny_ = 1;
+    double nx_d_ = 1.0, ny_d_ = 1.0;  // nx_, ny_ as doubles
     std::size_t count_ = 0;
     bool built_ = false;
     bool counting_ = true;

@@ -95,6 +95,18 @@ struct WorldState {
         return (prox > cam ? prox : cam) + 0.02;  // margin: bodies move a little within a step
     }
 
+    // Range of the neighbours any sensor reads (camera, proximity, gripper's optical barrier):
+    // the largest of the ranges they test, each computed as they compute it, so that every
+    // entry a sensor accepts is within it.
+    double sensor_range() const {
+        const double r = params.sbot.radius;
+        const double cam = params.sbot.camera_range + r;
+        const double prox = 2.0 * r + static_cast<double>(proximity_range);
+        const double jaws = 2.0 * r + params.sbot.gripper_reach;
+        const double m = cam > prox ? cam : prox;
+        return m > jaws ? m : jaws;
+    }
+
     // Grid entries for the collision passes keep positions from the start of a pass; pushes
     // within one pass move robots by millimetres, so this margin over 2 radius is ample.
     static constexpr double contact_margin = 0.03;  // m
