@@ -121,22 +121,23 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         if (!(near_gap[a] > range)) {  // else its ring is beyond range everywhere
             const ActuatorCommands& cmd = w.commands[near[a]];
             const std::array<Vec2, led_count>& led = w.led_positions[near_slot[a]];
+            // Branch-free: every LED is written at n, and n advances past the ones taken
+            // (whether an LED is in range is unpredictable; a mispredicted branch costs more).
             for (std::size_t k = 0; k < led_count; ++k) {
-                if (cmd.leds[k] == Colour::off) continue;
                 // led[k] = centre + out_dir * r, as WorldState::rebuild_grid() computes it.
                 const double dx = led[k].x - o.x, dy = led[k].y - o.y;
                 const double dist2 = dx * dx + dy * dy;
-                if (dist2 > range2) continue;
+                bool take = cmd.leds[k] != Colour::off && !(dist2 > range2);
                 if (self_occlusion) {
                     const Vec2 out_dir = rotate(w.led_dirs[k], near_hx[a], near_hy[a]);
-                    if ((dx * out_dir.x + dy * out_dir.y) >= 0.0) continue;  // faces away
+                    take = take && !((dx * out_dir.x + dy * out_dir.y) >= 0.0);  // else faces away
                 }
                 cand_d2[n] = dist2;
                 led_x[n] = dx;
                 led_y[n] = dy;
                 cand_colour[n] = cmd.leds[k];
-                max2 = dist2 > max2 ? dist2 : max2;
-                ++n;
+                max2 = take && dist2 > max2 ? dist2 : max2;
+                n += take ? 1 : 0;
             }
         }
         cand_max2[a] = max2;

@@ -100,8 +100,16 @@ inline double separate_pairs(WorldState& w) {
 
 // Translate each movable body back inside the arena walls.
 inline void keep_inside_walls(WorldState& w) {
+    const double r = w.radius();
+    const double x_max = w.params.arena_length - r, y_max = w.params.arena_width - r;
     for (std::size_t b = 0; b < w.body_count; ++b) {
         if (body_fixed(w, b)) continue;
+        if (w.body_size(b) == 1) {
+            // A lone robot clear of every wall: wall_shift() would return zero (it shifts only
+            // where one of these differences is positive), so skip it.
+            const Vec2 p = w.robots[w.body_members[w.body_start[b]]].position;
+            if (!(r - p.x > 0.0) && !(p.x - x_max > 0.0) && !(r - p.y > 0.0) && !(p.y - y_max > 0.0)) continue;
+        }
         const Vec2 d = wall_shift(w, b);
         if (d.x != 0.0 || d.y != 0.0) translate_body(w, b, d);
     }
