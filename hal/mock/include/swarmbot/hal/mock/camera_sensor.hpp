@@ -69,7 +69,7 @@ inline bool may_occlude(double ax, double ay, double a2, double bx, double by, d
 // the noise draws) is exactly that of testing every candidate against every neighbour in rank
 // order: occlusion does not depend on the order, and dropping hidden candidates keeps the
 // relative order of the others.
-// `near`, when given, holds the entries within WorldState::sensor_range() of robot i
+// `near_entries`, when given, holds the entries within WorldState::sensor_range() of robot i
 // (MockHAL::read gathers them once for all sensors).
 inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& out, Random& noise,
                            const NearbyEntries* near_entries = nullptr) {
