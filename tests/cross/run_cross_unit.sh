@@ -21,3 +21,8 @@ done
 "$cmake" --build "$bin" -j2 || exit 1
 # The sub-build registers one CTest per TEST_CASE, each run through qemu-arm-static.
 "$ctest" --test-dir "$bin" -j2 --output-on-failure --no-tests=error || exit 1
+# The firmware's size for the robot (a figure of the README's performance report).
+if [ -x "$bin/sbot_firmware_arm" ]; then
+  echo "sbot_firmware for ARMv5TE Linux (-O2, dynamically linked):"
+  arm-linux-gnueabi-size "$bin/sbot_firmware_arm" || exit 1
+fi

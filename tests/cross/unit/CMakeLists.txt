@@ -22,3 +22,17 @@ target_link_libraries(test_core_arm PRIVATE swarmbot::core Catch2::Catch2)
 swarmbot_warnings(test_core_arm)
 # Test discovery runs the binary at build time, through CMAKE_CROSSCOMPILING_EMULATOR.
 catch_discover_tests(test_core_arm TEST_PREFIX "arm:")
+
+# The robot's main program for the s-bot (ARMv5TE Linux): built, run with --help under qemu,
+# and sized (run_cross_unit.sh prints arm-linux-gnueabi-size of it).
+if(TARGET swarmbot::hal_socketcan)
+  find_package(CLI11 CONFIG REQUIRED)
+  add_executable(sbot_firmware_arm "${SWARMBOT_SOURCE_DIR}/examples/sbot_firmware/main.cpp")
+  target_link_libraries(sbot_firmware_arm PRIVATE swarmbot::core swarmbot::hal_socketcan CLI11::CLI11)
+  swarmbot_warnings(sbot_firmware_arm)
+  # Optimised although the sub-build is not (its tests are about the ABI): the size is a release one.
+  target_compile_options(sbot_firmware_arm PRIVATE -O2)
+  target_compile_definitions(sbot_firmware_arm PRIVATE NDEBUG)
+  add_test(NAME arm:sbot_firmware_help COMMAND sbot_firmware_arm --help)
+  set_tests_properties(arm:sbot_firmware_help PROPERTIES PASS_REGULAR_EXPRESSION "--can")
+endif()
