@@ -351,20 +351,9 @@ CliResult parse_cli(const std::vector<std::string>& args) {
 
     // Every scenario must make a valid mock world (e.g. the s-bots must fit in the start zone).
     for (const ex::Scenario& sc : cfg.scenarios) {
-        const mock::WorldParams wp = ex::world_params(sc, cfg.seed);
-        if (auto e = mock::validate(wp)) {
-            const std::string parameter = e->parameter;
-            if (parameter == "robots") {
-                const std::size_t fit =
-                    mock::placement_slots(wp.start_zone.length, wp.start_zone.width, mock::placement_pitch(wp));
-                CliResult r;
-                r.error.message = "--robots: " + std::to_string(sc.robots) +
-                                  " s-bots do not fit in the mock's start zone; expected an integer in [1, " +
-                                  std::to_string(fit) + "] (what the start zone holds)";
-                return r;
-            }
+        if (auto e = ex::check_scenario_world(sc, cfg.seed)) {
             CliResult r;
-            r.error.message = "scenario rejected by the mock: " + parameter + " " + e->reason;
+            r.error.message = *e;
             return r;
         }
     }

@@ -178,6 +178,8 @@ TEST_CASE("every bad input exits 2 with one line naming the flag and what it acc
         {{"--robots", "1001"}, "--robots"},
         {{"--robots", "2.5"}, "--robots"},
         {{"--robots", "500"}, "--robots"},  // in range, but more than the mock's start zone holds
+        // In range, but so gentle a hill needs an arena beyond the mock's 1000 m (found by the soak).
+        {{"--hill-slope", "0.0024", "--hill-angle", "70.6"}, "--hill-slope"},
         {{"--seed", "-1"}, "--seed"},
         {{"--seed", "18446744073709551616"}, "--seed"},
         {{"--seed", "0x10"}, "--seed"},

@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -102,6 +103,18 @@ inline std::optional<std::string> check_scenario_world(const Scenario& sc, std::
         const std::size_t fit = mock::placement_slots(wp.start_zone.length, wp.start_zone.width, mock::placement_pitch(wp));
         return "--robots: " + std::to_string(sc.robots) + " s-bots do not fit in the mock's start zone; expected an integer in [1, " +
                std::to_string(fit) + "] (what the start zone holds)";
+    }
+    if (std::string_view(e->parameter) == "arena_length" && sc.hill_slope_deg > 0.0) {
+        // The layout keeps the hill's slopes (height / tan(slope) wide each) clear of both zones,
+        // so a very gentle hill, the more so met at a large angle, needs an arena longer than the
+        // mock accepts: name the flags that asked for it, not the derived parameter.
+        char line[320];
+        std::snprintf(line, sizeof line,
+                      "--hill-slope: a %g deg hill at --hill-angle %g needs an arena %.0f m long (the layout keeps its "
+                      "slopes clear of the start and target zones), beyond the mock's %.0f m; expected a steeper slope, "
+                      "0 for flat ground, or a smaller angle",
+                      sc.hill_slope_deg, sc.hill_angle_deg, wp.arena_length, mock::max_arena_side);
+        return std::string(line);
     }
     return std::string("scenario rejected by the mock: ") + e->parameter + " " + e->reason;
 }
