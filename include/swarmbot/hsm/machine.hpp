@@ -202,7 +202,8 @@ private:
     template <class F>
     static void visit(StateId id, F&& f) {
         [&]<std::size_t... I>(std::index_sequence<I...>) {
-            ((id == I ? (f.template operator()<I>(), true) : false) || ...);
+            // The fold's value only stops the search; cast away so clang's -Wunused-value stays quiet.
+            static_cast<void>(((id == I ? (f.template operator()<I>(), true) : false) || ...));
         }(std::make_index_sequence<state_count>{});
     }
 
