@@ -1,37 +1,75 @@
-# libFuzzer target for the CAN decoder and snapshot assembler (label fuzz). libFuzzer needs
-# clang (Debian clang-14 + libclang-rt-14-dev), whatever compiler builds the rest, so the
-# target is built by a custom command; a short fixed run (10 s, seed 1) is the CTest test.
-if(NOT TARGET swarmbot::hal_socketcan)
-  return()
-endif()
+# libFuzzer targets (label fuzz). libFuzzer needs clang (Debian clang-14 + libclang-rt-14-dev),
+# whatever compiler builds the rest, so each target is built by a custom command; a short fixed
+# run (10 s, seed 1) of each is its CTest test, after the target has executed every committed
+# regression input (regressions/<target>/) once.
 find_program(SWARMBOT_FUZZ_CXX NAMES clang++-14 clang++ DOC "clang++ with libFuzzer (-fsanitize=fuzzer)")
-set(fuzz_bin "${PROJECT_BINARY_DIR}/tests/bin/fuzz_can")
-set(fuzz_src "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can.cpp")
-if(NOT SWARMBOT_FUZZ_CXX)
-  add_test(NAME fuzz_can COMMAND ${CMAKE_COMMAND} -E echo "SKIP: clang++-14 with libFuzzer not found (apt-get install clang-14 libclang-rt-14-dev)")
-  set_tests_properties(fuzz_can PROPERTIES LABELS fuzz SKIP_REGULAR_EXPRESSION "SKIP:")
-  return()
+
+get_target_property(swarmbot_fuzz_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+
+# swarmbot_fuzz_target(<name> SOURCES <src>... [INCLUDES <dir>...] [DEPENDS_GLOB <glob>...]
+#                      MAX_LEN <bytes> [DICT <file>])
+# Builds tests/bin/fuzz_<name> from SOURCES (the fuzzer and any program .cpp files it needs) with
+# ASan + UBSan, and registers the CTest test fuzz_<name>: the regression inputs of
+# regressions/<name>/ once, then 10 s from a build-tree copy of corpus/<name>/ (libFuzzer writes
+# new inputs into its first corpus directory; the source tree is never touched).
+function(swarmbot_fuzz_target name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "MAX_LEN;DICT" "SOURCES;INCLUDES;DEPENDS_GLOB")
+  set(target fuzz_${name})
+  if(NOT SWARMBOT_FUZZ_CXX)
+    add_test(NAME ${target} COMMAND ${CMAKE_COMMAND} -E echo
+      "SKIP: clang++-14 with libFuzzer not found (apt-get install clang-14 libclang-rt-14-dev)")
+    set_tests_properties(${target} PROPERTIES LABELS fuzz SKIP_REGULAR_EXPRESSION "SKIP:")
+    return()
+  endif()
+  set(bin "${PROJECT_BINARY_DIR}/tests/bin/${target}")
+  set(flags)
+  foreach(dir IN LISTS arg_INCLUDES)
+    list(APPEND flags -I${dir})
+  endforeach()
+  foreach(dir IN LISTS swarmbot_fuzz_eigen_inc)
+    list(APPEND flags -isystem ${dir})
+  endforeach()
+  set(deps ${arg_SOURCES} ${PROJECT_SOURCE_DIR}/include/swarmbot/hal.hpp)
+  foreach(glob IN LISTS arg_DEPENDS_GLOB)
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS "${glob}")
+    list(APPEND deps ${found})
+  endforeach()
+  add_custom_command(OUTPUT ${bin}
+    COMMAND ${SWARMBOT_FUZZ_CXX} -std=c++20 -O1 -g -fno-omit-frame-pointer
+            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -Wall -Wextra -Wpedantic -Wshadow -Werror
+            ${flags} ${arg_SOURCES} -o ${bin}
+    DEPENDS ${deps}
+    COMMENT "Building libFuzzer target ${target} with ${SWARMBOT_FUZZ_CXX}"
+    VERBATIM)
+  add_custom_target(${target} ALL DEPENDS ${bin})
+
+  set(src "${CMAKE_CURRENT_SOURCE_DIR}")
+  set(work "${PROJECT_BINARY_DIR}/tests/fuzz/${name}")
+  set(options "-max_len=${arg_MAX_LEN}")
+  if(arg_DICT)
+    string(APPEND options " -dict='${src}/${arg_DICT}'")
+  endif()
+  # Regressions first (libFuzzer given files runs each once and fails on the first crash), then
+  # the fixed run; artifacts of a new crash land in the build tree.
+  add_test(NAME ${target}
+    COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}/corpus' && cp '${src}/corpus/${name}'/* '${work}/corpus/' && ( test ! -d '${src}/regressions/${name}' || '${bin}' '${src}/regressions/${name}'/* ) && exec '${bin}' -max_total_time=10 -seed=1 ${options} -artifact_prefix='${work}/' '${work}/corpus'")
+  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120)
+endfunction()
+
+set(core_includes "${PROJECT_SOURCE_DIR}/include")
+
+# The CAN frame decoder and snapshot assembler.
+if(TARGET swarmbot::hal_socketcan)
+  swarmbot_fuzz_target(can SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can.cpp MAX_LEN 1200
+    INCLUDES ${core_includes} ${PROJECT_SOURCE_DIR}/hal/socketcan/include
+    DEPENDS_GLOB "${PROJECT_SOURCE_DIR}/hal/socketcan/include/*.hpp")
 endif()
 
-get_target_property(eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-set(fuzz_includes -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_SOURCE_DIR}/hal/socketcan/include)
-foreach(dir IN LISTS eigen_inc)
-  list(APPEND fuzz_includes -isystem ${dir})
-endforeach()
-file(GLOB_RECURSE fuzz_deps CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/hal/socketcan/include/*.hpp")
-add_custom_command(OUTPUT ${fuzz_bin}
-  COMMAND ${SWARMBOT_FUZZ_CXX} -std=c++20 -O1 -g -fno-omit-frame-pointer
-          -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-          -Wall -Wextra -Wpedantic -Wshadow -Werror
-          ${fuzz_includes} ${fuzz_src} -o ${fuzz_bin}
-  DEPENDS ${fuzz_src} ${fuzz_deps} ${PROJECT_SOURCE_DIR}/include/swarmbot/hal.hpp
-  COMMENT "Building libFuzzer target fuzz_can with ${SWARMBOT_FUZZ_CXX}"
-  VERBATIM)
-add_custom_target(fuzz_can ALL DEPENDS ${fuzz_bin})
-
-# The first corpus directory is written by libFuzzer: a copy in the build tree, seeded from the
-# committed corpus, so the run never touches the source tree.
-set(work_corpus "${PROJECT_BINARY_DIR}/tests/fuzz/corpus")
-add_test(NAME fuzz_can
-  COMMAND sh -c "rm -rf '${work_corpus}' && mkdir -p '${work_corpus}' && cp '${CMAKE_CURRENT_SOURCE_DIR}'/corpus/* '${work_corpus}/' && exec '${fuzz_bin}' -max_total_time=10 -seed=1 -max_len=1200 -artifact_prefix='${PROJECT_BINARY_DIR}/tests/fuzz/' '${work_corpus}'")
-set_tests_properties(fuzz_can PROPERTIES LABELS fuzz TIMEOUT 120)
+if(TARGET swarmbot_hal_mock)
+  set(mock_includes ${core_includes} ${PROJECT_SOURCE_DIR}/hal/mock/include)
+  set(mock_globs "${PROJECT_SOURCE_DIR}/hal/mock/include/*.hpp" "${PROJECT_SOURCE_DIR}/include/*.hpp")
+  # The world-parameter validation, and the worlds it accepts.
+  swarmbot_fuzz_target(world SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_world.cpp MAX_LEN 1024
+    INCLUDES ${mock_includes} DEPENDS_GLOB ${mock_globs})
+endif()

@@ -63,9 +63,15 @@ TEST_CASE("invalid sizes, angles, NaN and out-of-range values are rejected by na
     CHECK(with([](WorldParams& p) { p.sbot.radius = 1e-6; }) == "sbot.radius");
     CHECK(with([](WorldParams& p) { p.sbot.max_track_speed = not_a_number; }) == "sbot.max_track_speed");
     CHECK(with([](WorldParams& p) { p.sbot.com_height = -0.2; }) == "sbot.com_height");
+    CHECK(with([](WorldParams& p) { p.sbot.support_radius = 1e-309; }) == "sbot.support_radius");
     CHECK(with([](WorldParams& p) { p.sbot.track_separation = 0.5; }) == "sbot.track_separation");
+    CHECK(with([](WorldParams& p) { p.sbot.track_separation = std::numeric_limits<double>::denorm_min(); }) ==
+          "sbot.track_separation");
     CHECK(with([](WorldParams& p) { p.sbot.gripper_tolerance_deg = 90.0; }) == "sbot.gripper_tolerance_deg");
     CHECK(with([](WorldParams& p) { p.sbot.grip_gap = 0.1; }) == "sbot.grip_gap");
+    CHECK(with([](WorldParams& p) { p.sbot.aperture_open = 1e300; }) == "sbot.aperture_open");
+    CHECK(with([](WorldParams& p) { p.sbot.aperture_closed = -0.1; }) == "sbot.aperture_closed");
+    CHECK(with([](WorldParams& p) { p.sbot.aperture_gripped = not_a_number; }) == "sbot.aperture_gripped");
     CHECK(with([](WorldParams& p) { p.sim.substeps = 0; }) == "sim.substeps");
     CHECK(with([](WorldParams& p) { p.faults.camera_miss_probability = 1.5; }) == "faults.camera_miss_probability");
     CHECK(with([](WorldParams& p) { p.faults.gripper_failure_probability = -0.1; }) == "faults.gripper_failure_probability");

@@ -90,7 +90,7 @@ struct SbotParams {
     double gripper_tolerance_deg = 20.0;
     // m, ring-to-ring gap a forced connection (World::connect(..., force)) leaves. Modelling choice.
     double grip_gap = 0.004;
-    double aperture_open = 1.0;     // rad (DESIGN.md)
+    double aperture_open = 1.0;     // rad (DESIGN.md); each aperture in [0, 1] rad
     double aperture_closed = 0.0;   // rad, closed on nothing (DESIGN.md)
     double aperture_gripped = 0.30; // rad, closed on a ring (DESIGN.md)
     double camera_range = 0.5;      // m, observer centre to LED (DESIGN.md: about 50 cm)

@@ -152,17 +152,20 @@ private:
         }
     }
 
+    // Positions beyond the walls clamp to the edge cells. Found by fuzz_world: a body moved far
+    // outside within a substep (a huge max_track_speed, pushed back by the walls afterwards) gave
+    // a cell coordinate beyond size_t's range, and converting it is undefined: compare first.
     std::size_t cx(double x) const {
         double v = x * inv_cell_;
         if (!(v > 0.0)) return 0;  // also NaN
-        auto i = static_cast<std::size_t>(v);
-        return i >= nx_ ? nx_ - 1 : i;
+        if (v >= static_cast<double>(nx_)) return nx_ - 1;
+        return static_cast<std::size_t>(v);
     }
     std::size_t cy(double y) const {
         double v = y * inv_cell_;
         if (!(v > 0.0)) return 0;
-        auto i = static_cast<std::size_t>(v);
-        return i >= ny_ ? ny_ - 1 : i;
+        if (v >= static_cast<double>(ny_)) return ny_ - 1;
+        return static_cast<std::size_t>(v);
     }
 
     double cell_ = 1.0;

@@ -58,6 +58,10 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
         return WorldError{"sbot.radius", "must be in [0.01, 1] m (it sizes the collision grid)"};
     if (!positive(s.max_track_speed)) return WorldError{"sbot.max_track_speed", positive_finite};
     if (!positive(s.track_separation)) return WorldError{"sbot.track_separation", positive_finite};
+    // Found by fuzz_world: a positive but tiny separation (a denormal) made the turning rate,
+    // (right - left) / track_separation, infinite and the pose NaN after one step.
+    if (s.track_separation < 0.001)
+        return WorldError{"sbot.track_separation", "must be at least 0.001 m (the turning rate divides by it)"};
     if (s.track_separation > 2.0 * s.radius)
         return WorldError{"sbot.track_separation", "must not exceed the diameter (2 * sbot.radius)"};
     if (!positive(s.max_turret_rotation_speed)) return WorldError{"sbot.max_turret_rotation_speed", positive_finite};
@@ -65,14 +69,25 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
         return WorldError{"sbot.stall_angle_deg", "must be in (0, 90]"};
     if (!positive(s.com_height)) return WorldError{"sbot.com_height", positive_finite};
     if (!positive(s.support_radius)) return WorldError{"sbot.support_radius", positive_finite};
+    // Found by fuzz_world: a tiny (denormal) support radius made the footprint gradient, a
+    // central difference divided by 2 * support_radius, 0 * inf = NaN in the accelerometer.
+    if (s.support_radius < 0.001)
+        return WorldError{"sbot.support_radius", "must be at least 0.001 m (the footprint gradient divides by it)"};
     if (!non_negative(s.gripper_reach)) return WorldError{"sbot.gripper_reach", non_negative_finite};
     if (!inside_open(s.gripper_tolerance_deg, 0.0, 90.0))
         return WorldError{"sbot.gripper_tolerance_deg", "must be in (0, 90)"};
     if (!non_negative(s.grip_gap)) return WorldError{"sbot.grip_gap", non_negative_finite};
     if (s.grip_gap > s.gripper_reach) return WorldError{"sbot.grip_gap", "must not exceed sbot.gripper_reach"};
-    if (!finite(s.aperture_open)) return WorldError{"sbot.aperture_open", finite_number};
-    if (!finite(s.aperture_closed)) return WorldError{"sbot.aperture_closed", finite_number};
-    if (!finite(s.aperture_gripped)) return WorldError{"sbot.aperture_gripped", finite_number};
+    // Found by fuzz_world: any finite aperture was accepted, and one beyond float's range (e.g.
+    // 1e300 rad) read back as an infinite GripperReading::aperture. The gripper opens from 0
+    // (closed) to 1 rad (open) (hal.hpp, DESIGN.md), the range the boards' scaling carries.
+    const char* aperture_range = "must be in [0, 1] rad (0 closed, 1 open)";
+    if (!(finite(s.aperture_open) && s.aperture_open >= 0.0 && s.aperture_open <= 1.0))
+        return WorldError{"sbot.aperture_open", aperture_range};
+    if (!(finite(s.aperture_closed) && s.aperture_closed >= 0.0 && s.aperture_closed <= 1.0))
+        return WorldError{"sbot.aperture_closed", aperture_range};
+    if (!(finite(s.aperture_gripped) && s.aperture_gripped >= 0.0 && s.aperture_gripped <= 1.0))
+        return WorldError{"sbot.aperture_gripped", aperture_range};
     if (!positive(s.camera_range)) return WorldError{"sbot.camera_range", positive_finite};
     if (s.camera_range > 10.0) return WorldError{"sbot.camera_range", "must be at most 10 m (spatial grid cell size)"};
     if (!inside_open(s.proximity_half_angle_deg, 0.0, 90.0))
