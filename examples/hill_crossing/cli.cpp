@@ -60,13 +60,38 @@ const char* accepts(std::string_view flag) {
     return "see hill_crossing --help";
 }
 
+}  // namespace
+
+// Found by fuzz_cli: an argument holding a newline or a carriage return, echoed as it is, made
+// a two-line error (or one that overwrites itself on a terminal). Control bytes are shown as
+// \xNN so that every error stays the one line the interface promises.
+std::string printable_argument(std::string_view text) {
+    std::string out;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c < 0x20 || c == 0x7f) {
+            static constexpr char hex[] = "0123456789abcdef";
+            out += "\\x";
+            out += hex[c >> 4];
+            out += hex[c & 15];
+        } else {
+            out += ch;
+        }
+    }
+    return out;
+}
+
+namespace {
+
+std::string in_quotes(std::string_view text) { return "'" + printable_argument(text) + "'"; }
+
 CliResult fail(std::string_view flag, const std::string& problem) {
     CliResult r;
     r.error.message = std::string(flag) + ": " + problem + "; expected " + accepts(flag);
     return r;
 }
 CliResult bad_value(std::string_view flag, const std::string& value) {
-    return fail(flag, "'" + value + "' is not valid");
+    return fail(flag, in_quotes(value) + " is not valid");
 }
 
 std::optional<std::string> check_output_path(const std::string& flag, const std::string& path) {
@@ -74,17 +99,17 @@ std::optional<std::string> check_output_path(const std::string& flag, const std:
     if (path.empty()) return problem("empty path");
     std::error_code ec;
     const fs::path p(path);
-    if (fs::is_directory(p, ec)) return problem("'" + path + "' is a directory");
+    if (fs::is_directory(p, ec)) return problem(in_quotes(path) + " is a directory");
     fs::path dir = p.parent_path();
     if (dir.empty()) dir = ".";
-    if (!fs::is_directory(dir, ec)) return problem("'" + dir.string() + "' is not an existing directory");
+    if (!fs::is_directory(dir, ec)) return problem(in_quotes(dir.string()) + " is not an existing directory");
     if (fs::exists(p, ec) && ::access(path.c_str(), W_OK) != 0)
-        return problem("'" + path + "' is not writable (" + std::strerror(errno) + ")");
+        return problem(in_quotes(path) + " is not writable (" + std::strerror(errno) + ")");
     // The output is written to a temporary file in the same directory and renamed over the
     // target, so what must be possible is creating a file there: try it.
     std::string probe = (dir / ".hill_crossing-probe-XXXXXX").string();
     const int fd = ::mkstemp(probe.data());
-    if (fd < 0) return problem("cannot create files in '" + dir.string() + "' (" + std::strerror(errno) + ")");
+    if (fd < 0) return problem("cannot create files in " + in_quotes(dir.string()) + " (" + std::strerror(errno) + ")");
     ::close(fd);
     ::unlink(probe.c_str());
     return std::nullopt;
@@ -105,17 +130,26 @@ std::string flag_in(const std::string& message) {
     return best;
 }
 
-CliResult from_parse_error(const CLI::ParseError& e) {
+// `extras`: the arguments CLI11 left over (App::remaining), in order.
+CliResult from_parse_error(const CLI::ParseError& e, const std::vector<std::string>& extras) {
     const std::string what = e.what();
     if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-        // "The following argument(s) was/were not expected: X Y"
-        std::string first = what.substr(what.find(": ") == std::string::npos ? 0 : what.find(": ") + 2);
-        first = first.substr(0, first.find(' '));
+        // Found by fuzz_cli: the first extra was cut out of CLI11's message ("The following
+        // argument was not expected: X Y") up to a space, so an argument holding a space was
+        // named by its first word only. CLI11 keeps the extras as they were given: use them.
+        std::string first;
+        if (!extras.empty()) {
+            first = extras.front();
+        } else {
+            first = what.substr(what.find(": ") == std::string::npos ? 0 : what.find(": ") + 2);
+            first = first.substr(0, first.find(' '));
+        }
         CliResult r;
         if (!first.empty() && first[0] == '-') {
-            r.error.message = first + ": unknown option; see hill_crossing --help for the accepted options";
+            r.error.message =
+                printable_argument(first) + ": unknown option; see hill_crossing --help for the accepted options";
         } else {
-            r.error.message = "'" + first + "': unexpected argument; hill_crossing takes no positional arguments "
+            r.error.message = in_quotes(first) + ": unexpected argument; hill_crossing takes no positional arguments "
                               "(except after merge); see hill_crossing --help";
         }
         return r;
@@ -123,7 +157,7 @@ CliResult from_parse_error(const CLI::ParseError& e) {
     const std::string flag = flag_in(what);
     if (flag.empty()) {
         CliResult r;
-        r.error.message = what + "; see hill_crossing --help";
+        r.error.message = printable_argument(what) + "; see hill_crossing --help";
         return r;
     }
     if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) return fail(flag, "required");
@@ -229,7 +263,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
         c.help = app.help("", CLI::AppFormatMode::All);
         return CliResult{c, {}};
     } catch (const CLI::ParseError& e) {
-        return from_parse_error(e);
+        return from_parse_error(e, app.remaining(true));
     }
 
     const std::vector<std::pair<CLI::Option*, const char*>> run_flags = {
@@ -250,7 +284,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
             std::error_code ec;
             if (!fs::is_regular_file(f, ec)) {
                 CliResult r;
-                r.error.message = "merge: '" + f + "' is not a readable file; expected --json files of one run";
+                r.error.message = "merge: " + in_quotes(f) + " is not a readable file; expected --json files of one run";
                 return r;
             }
         }
@@ -379,7 +413,10 @@ CliResult parse_cli(const std::vector<std::string>& args) {
         const auto [flag, path] = outs[i];
         if (auto e = check_output_path(flag, *path)) return CliResult{std::nullopt, {*e}};
         std::error_code ec;
-        const fs::path canon = fs::weakly_canonical(*path, ec);
+        // Absolute first. Found while seeding fuzz_cli: weakly_canonical leaves a path none of
+        // whose prefixes exists ("out.json", a new file here) as it is, so "--json out.json --csv
+        // ./out.json" passed as two files and the CSV overwrote the JSON.
+        const fs::path canon = fs::weakly_canonical(fs::absolute(*path, ec), ec);
         for (const auto& [other_flag, other] : seen)
             if (canon == other) return fail(flag, "same file as " + std::string(other_flag));
         seen.emplace_back(flag, canon);

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "run_config.hpp"
@@ -50,6 +51,10 @@ struct CliResult {
 // Parse the arguments after the program name. Checks output paths for writability (by
 // creating and removing a probe file next to each) but writes nothing else.
 CliResult parse_cli(const std::vector<std::string>& args);
+
+// An argument as errors show it: control bytes (newline, carriage return, ...) as \xNN, so that
+// an error is always one line.
+std::string printable_argument(std::string_view text);
 
 // Number of cores, at least 1 (the default of --jobs).
 std::size_t default_jobs();

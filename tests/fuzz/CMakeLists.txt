@@ -57,6 +57,7 @@ function(swarmbot_fuzz_target name)
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120)
 endfunction()
 
+set(hc_dir "${PROJECT_SOURCE_DIR}/examples/hill_crossing")
 set(core_includes "${PROJECT_SOURCE_DIR}/include")
 
 # The CAN frame decoder and snapshot assembler.
@@ -72,4 +73,12 @@ if(TARGET swarmbot_hal_mock)
   # The world-parameter validation, and the worlds it accepts.
   swarmbot_fuzz_target(world SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_world.cpp MAX_LEN 1024
     INCLUDES ${mock_includes} DEPENDS_GLOB ${mock_globs})
+
+  if(TARGET hill_crossing_lib)
+    set(hc_includes ${mock_includes} ${PROJECT_SOURCE_DIR}/experiment/include ${hc_dir})
+    set(hc_globs ${mock_globs} "${PROJECT_SOURCE_DIR}/experiment/include/*.hpp" "${hc_dir}/*.hpp")
+    # hill_crossing's command line.
+    swarmbot_fuzz_target(cli SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cli.cpp ${hc_dir}/cli.cpp MAX_LEN 512
+      DICT cli.dict INCLUDES ${hc_includes} DEPENDS_GLOB ${hc_globs})
+  endif()
 endif()

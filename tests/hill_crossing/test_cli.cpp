@@ -240,6 +240,26 @@ TEST_CASE("every bad input exits 2 with one line naming the flag and what it acc
     }
 }
 
+// Found by fuzz_cli (tests/fuzz/regressions/cli/) and while seeding it.
+TEST_CASE("errors stay one line and name the argument as given; one file is one file however it is spelt") {
+    const CliResult newline = parse_cli({"--trials", "3\nx"});
+    REQUIRE_FALSE(newline.ok());
+    CHECK(newline.error.message.find('\n') == std::string::npos);
+    CHECK(newline.error.message.rfind("--trials: '3\\x0ax' is not valid", 0) == 0);
+
+    const CliResult spaced = parse_cli({"two words"});
+    REQUIRE_FALSE(spaced.ok());
+    CHECK(spaced.error.message.rfind("'two words': unexpected argument", 0) == 0);
+    const CliResult option = parse_cli({"--no such"});
+    REQUIRE_FALSE(option.ok());
+    CHECK(option.error.message.rfind("--no such: unknown option", 0) == 0);
+
+    // Relative, not yet existing (parse_cli only probes the working directory, writing nothing).
+    const CliResult same = parse_cli({"--json", "fuzz-same.json", "--csv", "./fuzz-same.json"});
+    REQUIRE_FALSE(same.ok());
+    CHECK(same.error.message.rfind("--csv: same file as --json", 0) == 0);
+}
+
 TEST_CASE("an accepted value is not rejected: the range bounds themselves parse") {
     for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
              {"--hill-slope", "0"},
