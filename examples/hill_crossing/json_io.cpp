@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <tuple>
+#include <vector>
 
 namespace swarmbot::hill_crossing {
 
@@ -45,22 +47,39 @@ json config_to_json(const RunConfig& c) {
 std::optional<std::string> config_from_json(const json& j, RunConfig& out) {
     try {
         if (j.at("program").get<std::string>() != "hill_crossing") return "not a hill_crossing file";
-        if (j.at("format_version").get<int>() != json_format_version)
+        // Integers through ex::integer_from: get<Int>() converts any number (see json_record.hpp).
+        if (ex::integer_from<int>(j.at("format_version"), "format_version") != json_format_version)
             return "format_version " + j.at("format_version").dump() + " (this program reads " +
                    std::to_string(json_format_version) + ")";
         RunConfig c;
         for (const json& s : j.at("strategies")) c.strategies.push_back(strategy_from(s));
         for (const json& sc : j.at("scenarios")) c.scenarios.push_back(scenario_from(sc));
-        c.trials_per_cell = j.at("trials_per_cell").get<std::size_t>();
-        c.seed = j.at("seed").get<std::uint64_t>();
+        c.trials_per_cell = ex::integer_from<std::size_t>(j.at("trials_per_cell"), "trials_per_cell");
+        c.seed = ex::integer_from<std::uint64_t>(j.at("seed"), "seed");
         const json& sh = j.at("shard");
         if (!sh.is_null()) {
-            c.shard_k = sh.at("k").get<std::size_t>();
-            c.shard_n = sh.at("n").get<std::size_t>();
+            c.shard_k = ex::integer_from<std::size_t>(sh.at("k"), "shard.k");
+            c.shard_n = ex::integer_from<std::size_t>(sh.at("n"), "shard.n");
         }
         if (c.strategies.empty() || c.scenarios.empty() || c.trials_per_cell < 1 || c.shard_k < 1 ||
             c.shard_k > c.shard_n)
             return "config out of range";
+        // The merge numbers trials strategy x scenario x trial: that count must fit, and each
+        // strategy and scenario must be listed once (hill_crossing never writes one twice) for a
+        // trial to have one place.
+        if (c.trials_per_cell > std::numeric_limits<std::size_t>::max() / c.strategies.size() / c.scenarios.size())
+            return "config out of range (more trials than can be counted)";
+        std::vector<ex::StrategyId> strategies = c.strategies;
+        std::sort(strategies.begin(), strategies.end());
+        if (std::adjacent_find(strategies.begin(), strategies.end()) != strategies.end())
+            return "config lists a strategy twice";
+        using Fields = std::tuple<double, double, std::size_t, double, double>;  // ordered like ==
+        std::vector<Fields> scenarios;
+        for (const ex::Scenario& sc : c.scenarios)
+            scenarios.emplace_back(sc.hill_slope_deg, sc.hill_angle_deg, sc.robots, sc.time_limit_s, sc.noise);
+        std::sort(scenarios.begin(), scenarios.end());
+        if (std::adjacent_find(scenarios.begin(), scenarios.end()) != scenarios.end())
+            return "config lists a scenario twice";
         out = c;
         return std::nullopt;
     } catch (const std::exception& e) {
@@ -125,20 +144,28 @@ MergeResult merge_documents(const std::vector<std::pair<std::string, json>>& doc
     }
     config.shard_k = config.shard_n = 1;
 
-    // Index of each trial in the unsharded list.
-    using Key = std::tuple<int, std::size_t, std::uint64_t>;  // strategy, scenario index, seed
-    const std::vector<ex::TrialSpec> all = config.all_trials();
-    auto scenario_index = [&](const ex::Scenario& sc) -> std::optional<std::size_t> {
-        for (std::size_t i = 0; i < config.scenarios.size(); ++i)
-            if (config.scenarios[i] == sc) return i;
-        return std::nullopt;
+    // Position of each trial in the unsharded list (RunConfig::all_trials' order: strategy,
+    // scenario, trial index i, whose seed is seed + i), computed rather than looked up. Found by
+    // fuzz_json: the merge built the whole trial list and an index of it, so a small file that
+    // claims a big run ("trials_per_cell": 1e12) made it allocate without bound (an uncaught
+    // std::bad_alloc) and one of 1e7 took 2 GB; memory now follows the trials present.
+    const std::size_t per_strategy = config.scenarios.size() * config.trials_per_cell;
+    auto position = [&](const ex::TrialRecord& r) -> std::optional<std::size_t> {
+        const auto s = std::find(config.strategies.begin(), config.strategies.end(), r.strategy);
+        const auto sc = std::find(config.scenarios.begin(), config.scenarios.end(), r.scenario);
+        const std::uint64_t i = r.seed - config.seed;  // wraps like the seeds do
+        if (s == config.strategies.end() || sc == config.scenarios.end() || i >= config.trials_per_cell)
+            return std::nullopt;
+        return static_cast<std::size_t>(s - config.strategies.begin()) * per_strategy +
+               static_cast<std::size_t>(sc - config.scenarios.begin()) * config.trials_per_cell +
+               static_cast<std::size_t>(i);
     };
-    std::map<Key, std::size_t> index;
-    for (std::size_t i = 0; i < all.size(); ++i)
-        index[{static_cast<int>(all[i].strategy), *scenario_index(all[i].scenario), all[i].seed}] = i;
 
-    std::vector<const json*> slot(all.size(), nullptr);
-    std::vector<std::string> origin(all.size());
+    struct Slot {
+        const json* trial;
+        const std::string* origin;
+    };
+    std::map<std::size_t, Slot> slot;  // by position, so in the unsharded order
     std::vector<ex::TrialRecord> records;
     for (const auto& [name, doc] : docs) {
         for (const json& t : doc["trials"]) {
@@ -147,32 +174,28 @@ MergeResult merge_documents(const std::vector<std::pair<std::string, json>>& doc
                 m.error = "merge: '" + name + "': " + *e;
                 return m;
             }
-            const auto si = scenario_index(r.scenario);
-            const auto it = si ? index.find({static_cast<int>(r.strategy), *si, r.seed}) : index.end();
-            if (it == index.end()) {
+            const auto at = position(r);
+            if (!at) {
                 m.error = "merge: '" + name + "' holds a trial (" + ex::strategy_name(r.strategy) + ", seed " +
                           std::to_string(r.seed) + ") that is not in its config's trial list";
                 return m;
             }
-            if (slot[it->second] != nullptr) {
-                m.error = "merge: trial " + std::to_string(it->second) + " (" + ex::strategy_name(r.strategy) +
-                          ", seed " + std::to_string(r.seed) + ") appears in both '" + origin[it->second] + "' and '" +
-                          name + "'";
+            const auto [it, fresh] = slot.try_emplace(*at, Slot{&t, &name});
+            if (!fresh) {
+                m.error = "merge: trial " + std::to_string(*at) + " (" + ex::strategy_name(r.strategy) + ", seed " +
+                          std::to_string(r.seed) + ") appears in both '" + *it->second.origin + "' and '" + name + "'";
                 return m;
             }
-            slot[it->second] = &t;
-            origin[it->second] = name;
         }
     }
     json trials = json::array();
-    for (std::size_t i = 0; i < all.size(); ++i) {
-        if (slot[i] == nullptr) continue;
+    for (const auto& [at, s] : slot) {
         ex::TrialRecord r;
-        trial_from_json(*slot[i], r);
+        trial_from_json(*s.trial, r);
         records.push_back(r);
-        trials.push_back(*slot[i]);  // the shard's record as written, unchanged
+        trials.push_back(*s.trial);  // the shard's record as written, unchanged
     }
-    m.trials_expected = all.size();
+    m.trials_expected = config.strategies.size() * per_strategy;
     m.trials_present = records.size();
     m.config = config;
     m.records = records;

@@ -80,5 +80,8 @@ if(TARGET swarmbot_hal_mock)
     # hill_crossing's command line.
     swarmbot_fuzz_target(cli SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cli.cpp ${hc_dir}/cli.cpp MAX_LEN 512
       DICT cli.dict INCLUDES ${hc_includes} DEPENDS_GLOB ${hc_globs})
+    # The merge of hill_crossing --json documents.
+    swarmbot_fuzz_target(json SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_json.cpp ${hc_dir}/json_io.cpp MAX_LEN 8192
+      DICT json.dict INCLUDES ${hc_includes} DEPENDS_GLOB ${hc_globs})
   endif()
 endif()

@@ -130,6 +130,59 @@ TEST_CASE("merge rejects a trial given twice and files of another run and trials
     CHECK(partial.trials_expected == records.size());
 }
 
+// Found by fuzz_json (tests/fuzz/regressions/json/).
+TEST_CASE("merge reads counts, hashes and names strictly and does not list a run it is told is huge") {
+    const RunConfig c = small_config();
+    const auto records = fake_records(c.all_trials());
+    const json s1 = doc_of(c, records, 1, 2);
+    auto rejected = [](const json& doc) {
+        const MergeResult m = merge_documents({{"a.json", doc}});
+        CHECK_FALSE(m.document);
+        CHECK(m.error.find('\n') == std::string::npos);
+        return m.error;
+    };
+    json t = s1;
+    t["trials"][0]["robots"] = 5e59;  // was undefined behaviour (a float converted to size_t)
+    CHECK(rejected(t).find("robots") != std::string::npos);
+    t = s1;
+    t["trials"][0]["toppled"] = -1;  // was read as 2^64 - 1
+    CHECK(rejected(t).find("toppled") != std::string::npos);
+    t = s1;
+    t["config"]["trials_per_cell"] = 2.5;
+    CHECK(rejected(t).find("trials_per_cell") != std::string::npos);
+    t = s1;
+    t["trials"][0]["trajectory_hash"] = "0x12zzzzzzzzzzzzzz";  // stoull read it as 0x12
+    CHECK(rejected(t).find("trajectory_hash") != std::string::npos);
+    t = s1;
+    t["trials"][0]["trajectory_hash"] = "0x-000000000000001";
+    CHECK(rejected(t).find("trajectory_hash") != std::string::npos);
+    t = s1;
+    t["config"]["strategies"][0] = "a\nb";
+    CHECK(rejected(t).find("\"a\\nb\"") != std::string::npos);
+    t = s1;
+    t["trials"][0]["success"] = true;  // made consistent: a success with a negative time
+    t["trials"][0]["failure"] = nullptr;
+    t["trials"][0]["completion_time_s"] = -1.7e308;
+    CHECK(rejected(t).find("completion_time_s") != std::string::npos);
+    t = s1;
+    t["config"]["strategies"][1] = t["config"]["strategies"][0];
+    CHECK(rejected(t).find("strategy twice") != std::string::npos);
+
+    // A shard of a run of 2 x 2 x 10^12 trials holding none of them: merged at once (it used
+    // to build the whole trial list: std::bad_alloc).
+    t = s1;
+    t["config"]["trials_per_cell"] = 1000000000000ull;
+    t["config"]["shard"] = {{"k", 5}, {"n", 1000000}};
+    t["trials"] = json::array();
+    const MergeResult big = merge_documents({{"big.json", t}});
+    INFO(big.error);
+    REQUIRE(big.document);
+    CHECK(big.trials_present == 0);
+    CHECK(big.trials_expected == 4000000000000ull);
+    t["config"]["trials_per_cell"] = 18446744073709551615ull;  // 4 x that does not fit
+    CHECK(rejected(t).find("config out of range") != std::string::npos);
+}
+
 TEST_CASE("CSV: a header and one row per trial with the JSON record's fields") {
     const RunConfig c = small_config();
     const auto records = fake_records(c.all_trials());

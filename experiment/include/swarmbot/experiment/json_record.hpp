@@ -6,13 +6,18 @@
 // For programs only (it needs nlohmann/json and throws on malformed input while parsing): the
 // framework and the backends never include it.
 
+#include <charconv>
 #include <cinttypes>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +35,29 @@ inline std::string hash_hex(std::uint64_t h) {
     return buf;
 }
 
+// An integer field, exactly. Found by fuzz_json: nlohmann's get<Int>() converts whatever number
+// it finds, so a float beyond Int's range (e.g. "robots": 5e59) was undefined behaviour and a
+// negative count ("robots": -1) silently became 2^64 - 1. Throws std::invalid_argument (the
+// readers turn it into their one-line error) unless the value is an integer that Int holds.
+template <class Int>
+Int integer_from(const record_json& v, const char* name) {
+    static_assert(std::is_integral_v<Int>);
+    bool fits = false;
+    Int out = 0;
+    if (v.is_number_unsigned()) {
+        const auto x = v.get<std::uint64_t>();
+        fits = x <= static_cast<std::uint64_t>(std::numeric_limits<Int>::max());
+        out = static_cast<Int>(x);
+    } else if (v.is_number_integer()) {
+        const auto x = v.get<std::int64_t>();
+        fits = x >= static_cast<std::int64_t>(std::numeric_limits<Int>::min()) &&
+               (x < 0 || static_cast<std::uint64_t>(x) <= static_cast<std::uint64_t>(std::numeric_limits<Int>::max()));
+        out = static_cast<Int>(x);
+    }
+    if (!fits) throw std::invalid_argument(std::string(name) + ": " + v.dump() + " is not an integer in range");
+    return out;
+}
+
 inline record_json scenario_to_json(const Scenario& sc) {
     return record_json{{"hill_slope_deg", sc.hill_slope_deg},
                        {"hill_angle_deg", sc.hill_angle_deg},
@@ -43,15 +71,22 @@ inline Scenario scenario_from_json(const record_json& j) {
     Scenario sc;
     sc.hill_slope_deg = j.at("hill_slope_deg").get<double>();
     sc.hill_angle_deg = j.at("hill_angle_deg").get<double>();
-    sc.robots = j.at("robots").get<std::size_t>();
+    sc.robots = integer_from<std::size_t>(j.at("robots"), "robots");
     sc.time_limit_s = j.at("time_limit_s").get<double>();
     sc.noise = j.at("noise").get<double>();
     return sc;
 }
 
+// A string read from a file, quoted for a one-line message. Found by fuzz_json: names were
+// echoed as read, so a strategy named "a\nb" (a JSON escape) split the error over two lines;
+// JSON's own quoting escapes every control character (and replaces invalid UTF-8).
+inline std::string quoted_for_message(const std::string& text) {
+    return record_json(text).dump(-1, ' ', false, record_json::error_handler_t::replace);
+}
+
 inline StrategyId strategy_from_json(const record_json& j) {
     auto s = parse_strategy(j.get<std::string>());
-    if (!s) throw std::invalid_argument("unknown strategy '" + j.get<std::string>() + "'");
+    if (!s) throw std::invalid_argument("unknown strategy " + quoted_for_message(j.get<std::string>()));
     return *s;
 }
 
@@ -89,7 +124,7 @@ inline std::optional<std::string> trial_record_from_json(const record_json& j, T
         TrialRecord r;
         r.strategy = strategy_from_json(j.at("strategy"));
         r.scenario = scenario_from_json(j);
-        r.seed = j.at("seed").get<std::uint64_t>();
+        r.seed = integer_from<std::uint64_t>(j.at("seed"), "seed");
         r.success = j.at("success").get<bool>();
         r.completion_time_s = json_detail::optional_from(j, "completion_time_s");
         const record_json& f = j.at("failure");
@@ -103,19 +138,29 @@ inline std::optional<std::string> trial_record_from_json(const record_json& j, T
                     known = true;
                 }
             }
-            if (!known) return "unknown failure '" + name + "'";
+            if (!known) return "unknown failure " + quoted_for_message(name);
         }
         if (r.success != (r.failure == Failure::none) || r.success != r.completion_time_s.has_value())
             return "inconsistent success, failure and completion_time_s";
-        r.toppled = j.at("toppled").get<std::size_t>();
+        // Found by fuzz_json: any number was taken as a time, and the quartiles of -1.7e308 and
+        // 1.7e308 overflowed to inf, which the merged summary wrote as null. A time is >= 0.
+        if (r.completion_time_s && !(std::isfinite(*r.completion_time_s) && *r.completion_time_s >= 0.0))
+            return "completion_time_s is not a number of seconds >= 0";
+        r.toppled = integer_from<std::size_t>(j.at("toppled"), "toppled");
         r.assembled = j.at("assembled").get<bool>();
-        r.swarmbot_size = j.at("swarmbot_size").get<std::size_t>();
+        r.swarmbot_size = integer_from<std::size_t>(j.at("swarmbot_size"), "swarmbot_size");
         r.time_to_assemble_s = json_detail::optional_from(j, "time_to_assemble_s");
-        r.ticks = j.at("ticks").get<std::uint64_t>();
+        if (r.time_to_assemble_s && !(std::isfinite(*r.time_to_assemble_s) && *r.time_to_assemble_s >= 0.0))
+            return "time_to_assemble_s is not a number of seconds >= 0";
+        r.ticks = integer_from<std::uint64_t>(j.at("ticks"), "ticks");
         const std::string h = j.at("trajectory_hash").get<std::string>();
         if (h.size() != 18 || h.compare(0, 2, "0x") != 0) return "trajectory_hash is not 0x and 16 hex digits";
-        r.trajectory_hash = std::stoull(h.substr(2), nullptr, 16);
-        r.retreat_cycles = j.at("retreat_cycles").get<int>();
+        // Found by fuzz_json: std::stoull read only a prefix ("0x12zz..." as 0x12) and took a sign
+        // ("0x-00...01" as 2^64 - 1). from_chars takes no sign for an unsigned type: all 16
+        // characters must be hex digits.
+        const auto [end, ec] = std::from_chars(h.data() + 2, h.data() + h.size(), r.trajectory_hash, 16);
+        if (ec != std::errc{} || end != h.data() + h.size()) return "trajectory_hash is not 0x and 16 hex digits";
+        r.retreat_cycles = integer_from<int>(j.at("retreat_cycles"), "retreat_cycles");
         out = r;
         return std::nullopt;
     } catch (const std::exception& e) {
