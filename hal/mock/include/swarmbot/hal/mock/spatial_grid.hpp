@@ -231,9 +231,12 @@ private:
         }
     }
 
-    // Clamped cell coordinate. v >= nx (an integer, exact as a double) exactly when its
-    // truncation is, so clamping before the conversion gives the same cell; converting through
-    // int64 (v < nx here) is a single instruction where the unsigned conversion is not.
+    // Positions beyond the walls clamp to the edge cells. Found by fuzz_world: a body moved far
+    // outside within a substep (a huge max_track_speed, pushed back by the walls afterwards) gave
+    // a cell coordinate beyond size_t's range, and converting it is undefined: compare first.
+    // v >= nx (an integer, exact as a double) exactly when its truncation is, so clamping before
+    // the conversion gives the same cell; converting through int64 (v < nx here) is a single
+    // instruction where the unsigned conversion is not.
     std::size_t cx(double x) const {
         const double v = x * inv_cell_;
         if (!(v > 0.0)) return 0;  // also NaN
