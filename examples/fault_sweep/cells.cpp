@@ -2,55 +2,20 @@
 
 namespace swarmbot::fault_sweep {
 
-namespace {
-
-mock::FaultParams camera(double p) {
-    mock::FaultParams f;
-    f.camera_miss_probability = p;
-    return f;
-}
-mock::FaultParams accelerometer(double deg) {
-    mock::FaultParams f;
-    f.accelerometer_noise_deg = deg;
-    return f;
-}
-mock::FaultParams proximity(double sigma) {
-    mock::FaultParams f;
-    f.proximity_noise = sigma;
-    return f;
-}
-mock::FaultParams gripper(double p) {
-    mock::FaultParams f;
-    f.gripper_failure_probability = p;
-    return f;
-}
-mock::FaultParams camera_and_accelerometer(double p, double deg) {
-    mock::FaultParams f = camera(p);
-    f.accelerometer_noise_deg = deg;
-    return f;
-}
-mock::FaultParams frozen(int robot) {
-    mock::FaultParams f;
-    f.frozen_robot = robot;
-    return f;
-}
-
-}  // namespace
-
 std::vector<FaultCell> fault_cells() {
     return {
         {"none", {}, false},
-        {"camera 10%", camera(0.10), false},
-        {"camera 30%", camera(0.30), false},
-        {"accel 2deg", accelerometer(2.0), false},
-        {"accel 5deg", accelerometer(5.0), false},
-        {"proximity 5%", proximity(0.05), false},
-        {"proximity 10%", proximity(0.10), false},
-        {"gripper 20%", gripper(0.20), false},
-        {"camera 10% + accel 2deg", camera_and_accelerometer(0.10, 2.0), true},
-        {"camera 30% + accel 5deg", camera_and_accelerometer(0.30, 5.0), false},
+        {"camera 10%", {.camera_miss_probability = 0.10}, false},
+        {"camera 30%", {.camera_miss_probability = 0.30}, false},
+        {"accel 2deg", {.accelerometer_noise_deg = 2.0}, false},
+        {"accel 5deg", {.accelerometer_noise_deg = 5.0}, false},
+        {"proximity 5%", {.proximity_noise = 0.05}, false},
+        {"proximity 10%", {.proximity_noise = 0.10}, false},
+        {"gripper 20%", {.gripper_failure_probability = 0.20}, false},
+        {"camera 10% + accel 2deg", {.camera_miss_probability = 0.10, .accelerometer_noise_deg = 2.0}, true},
+        {"camera 30% + accel 5deg", {.camera_miss_probability = 0.30, .accelerometer_noise_deg = 5.0}, false},
         // Robot 0: start slots are drawn at random per trial, so index 0 is no particular place.
-        {"frozen s-bot", frozen(0), false},
+        {"frozen s-bot", {.frozen_robot = 0}, false},
     };
 }
 
