@@ -56,6 +56,8 @@ struct Parameters {
     float topple_danger_inclination = deg_to_rad(11.0f);
     // A hill is "detected" (connected coordination) beyond this inclination.
     float hill_detection_inclination = deg_to_rad(6.0f);
+    // ...on this many ticks running, in Responsive Phototaxis (coordination::HillMeasurement).
+    int hill_confirm_ticks = 2;
     // Obstacle: any proximity reading above this raw value (about 3 cm from the calibration curve).
     int obstacle_threshold_raw = 150;
     float path_half_width = deg_to_rad(50.0f);  // sensors within this of the motion direction look "ahead"

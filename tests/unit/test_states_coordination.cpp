@@ -101,6 +101,64 @@ TEST_CASE("Lead Responsive Phototaxis: hill met badly oriented -> remember it re
     CHECK(h.memory.retreat_cycles == 1);
 }
 
+TEST_CASE("Responsive Phototaxis: a gentle hill counts once detected on hill_confirm_ticks ticks running, measured over them") {
+    auto gentle = [](Percepts& p, float uphill_bearing) {  // detected, not in danger of toppling
+        p.inclination = deg_to_rad(8.0f);
+        p.uphill_bearing = uphill_bearing;
+        p.hill_detected = true;
+        p.topple_danger = false;
+    };
+    auto flat = [](Percepts& p) {
+        p.inclination = 0.0f;
+        p.hill_detected = false;
+    };
+    SECTION("lead: one reading is not a hill; the orientation is the mean of the readings") {
+        StateHarness<C> h;
+        REQUIRE(h.params.hill_confirm_ticks == 2);
+        h.start_in<LeadResponsive>();
+        h.percepts = light_ahead(0.0f);
+        follower_at(h.percepts, pi);  // axis along x
+        gentle(h.percepts, deg_to_rad(60.0f));
+        h.step();
+        CHECK(h.in<LeadResponsive>());  // one noisy reading: not yet
+        flat(h.percepts);
+        h.step();
+        gentle(h.percepts, deg_to_rad(-5.0f));
+        h.step();
+        CHECK(h.in<LeadResponsive>());  // the run restarted on the flat tick
+        gentle(h.percepts, deg_to_rad(35.0f));  // alone 35 deg off the axis; the mean is 15 deg
+        h.step();
+        CHECK(h.in<ConnectedPhototaxis<C, LeadRole>>());
+    }
+    SECTION("lead: a misoriented hill is remembered as the mean of the readings") {
+        StateHarness<C> h;
+        h.start_in<LeadResponsive>();
+        h.percepts = light_ahead(0.0f);
+        follower_at(h.percepts, pi);
+        gentle(h.percepts, deg_to_rad(50.0f));
+        h.step();
+        gentle(h.percepts, deg_to_rad(70.0f));
+        h.step();
+        REQUIRE(h.in<LeadAntiPhototaxis<C>>());
+        CHECK(h.memory.hill_relative_to_light == Approx(deg_to_rad(60.0f)).margin(1e-4));
+    }
+    SECTION("follower: retreats only on a confirmed hill") {
+        StateHarness<C> h;
+        h.start_in<FollowerResponsive>();
+        h.percepts = light_ahead();
+        gripped_shows(h.percepts, Colour::red, Colour::red);
+        gentle(h.percepts, 0.0f);
+        h.step();
+        flat(h.percepts);
+        h.step();
+        gentle(h.percepts, 0.0f);
+        h.step();
+        CHECK(h.in<FollowerResponsive>());
+        h.step();
+        CHECK(h.in<FollowerAntiPhototaxis<C>>());
+    }
+}
+
 TEST_CASE("Lead Responsive Phototaxis: green perceived (a follower met the hill) -> Anti Phototaxis, hill towards that follower") {
     StateHarness<C> h;
     h.start_in<LeadResponsive>();

@@ -39,23 +39,32 @@ inline RotateInstruction read_rotate_instruction(const Percepts& p) {
 }
 }  // namespace coordination
 
-// Responsive Phototaxis (red LEDs), follower: collective phototaxis; hill detected or green
+// Responsive Phototaxis (red LEDs), follower: collective phototaxis; hill detected (confirmed
+// over a few ticks, coordination::HillMeasurement) or green
 // perceived -> Anti Phototaxis; blue perceived -> Connected Phototaxis.
 template <class X>
 struct FollowerResponsivePhototaxis {
     static constexpr const char* name = "Responsive Phototaxis";
     using transitions = hsm::transitions<FollowerAntiPhototaxis<X>, ConnectedPhototaxis<X, FollowerRole>>;
 
+    coordination::HillMeasurement hill{};
+
+    template <class Control>
+    void enter(ControlContext&, Control&) {
+        hill.reset();
+    }
+
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Percepts& p = c.percepts;
+        const bool hill_confirmed = hill.observe(p, c.params);
         behaviours::set_leds(c.command, Colour::red);
         c.command.gripper = GripperCommand::hold;
         if (p.blue.seen && p.blue.distance < c.params.neighbour_range) {
             ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
             return;
         }
-        if (p.hill_detected || coordination::retreat_signalled(p, c.params)) {
+        if (hill_confirmed || coordination::retreat_signalled(p, c.params)) {
             ctl.template transit<FollowerAntiPhototaxis<X>>();
             return;
         }

@@ -29,6 +29,35 @@ namespace coordination {
 inline bool orientation_appropriate(float axis_bearing, float uphill_bearing, const Parameters& prm) {
     return axis_difference(axis_bearing, uphill_bearing) <= prm.orientation_tolerance;
 }
+// A hill met in Responsive Phototaxis, measured over consecutive ticks. One accelerometer
+// reading decides badly under noise: with 2 deg of noise an s-bot on flat ground reads more than
+// the 6 deg detection threshold about once in 90 ticks (each such reading would start a retreat),
+// and just past the threshold the uphill bearing of one reading is off by about atan(2 / 6) =
+// 18 deg, as much as the 20 deg tolerance. So a hill counts once it is detected on
+// Parameters::hill_confirm_ticks ticks running (or at once when the s-bot is in danger of
+// toppling), and its orientation is the mean of the horizontal gravity of those ticks. A
+// connected s-bot's turret is fixed in the swarm-bot, which turns slowly, so the readings of a
+// few ticks share one frame.
+struct HillMeasurement {
+    int ticks = 0;       // consecutive ticks with a hill detected
+    float sum_x = 0.0f;  // sum of their horizontal gravity, turret frame (sin(inclination) uphill)
+    float sum_y = 0.0f;
+
+    void reset() { *this = HillMeasurement{}; }
+    // Take this tick's percepts; true when the hill is confirmed.
+    bool observe(const Percepts& p, const Parameters& prm) {
+        if (!p.hill_detected) {
+            reset();
+            return false;
+        }
+        ++ticks;
+        sum_x += std::sin(p.inclination) * std::cos(p.uphill_bearing);
+        sum_y += std::sin(p.inclination) * std::sin(p.uphill_bearing);
+        return ticks >= prm.hill_confirm_ticks || p.topple_danger;
+    }
+    float uphill_bearing() const { return std::atan2(sum_y, sum_x); }
+};
+
 // A neighbouring s-bot signals retreat: it shows green and no red. (An s-bot still in Rotate
 // shows red and green; taking that for a retreat would restart the cycle the moment it ends.)
 inline bool retreat_signalled(const Percepts& p, const Parameters& prm) {
@@ -44,8 +73,8 @@ inline float lead_rotation_error(const Percepts& p, const Memory& m) {
 }
 }  // namespace coordination
 
-// Responsive Phototaxis (red LEDs), lead: collective phototaxis while checking any hill met.
-// Hill appropriate -> Connected Phototaxis, no further checks. Not appropriate -> remember the
+// Responsive Phototaxis (red LEDs), lead: collective phototaxis while checking any hill met
+// (measured over a few ticks: coordination::HillMeasurement). Hill appropriate -> Connected Phototaxis, no further checks. Not appropriate -> remember the
 // hill's orientation relative to the light -> Anti Phototaxis. Green perceived (a follower met
 // the hill first) -> Anti Phototaxis, estimating the hill as lying towards the nearest follower
 // (hill orientation perpendicular to the swarm-bot's axis).
@@ -53,6 +82,13 @@ template <class X>
 struct LeadResponsivePhototaxis {
     static constexpr const char* name = "Responsive Phototaxis";
     using transitions = hsm::transitions<ConnectedPhototaxis<X, LeadRole>, LeadAntiPhototaxis<X>>;
+
+    coordination::HillMeasurement hill{};
+
+    template <class Control>
+    void enter(ControlContext&, Control&) {
+        hill.reset();
+    }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
@@ -65,13 +101,14 @@ struct LeadResponsivePhototaxis {
             ctl.template transit<LeadAntiPhototaxis<X>>();
             return;
         }
-        if (p.hill_detected) {
+        if (hill.observe(p, c.params)) {
+            const float uphill = hill.uphill_bearing();
             // A lone lead (no follower seen) has no axis to get wrong.
-            if (!p.neighbours_seen || coordination::orientation_appropriate(p.neighbour_bearing, p.uphill_bearing, c.params)) {
+            if (!p.neighbours_seen || coordination::orientation_appropriate(p.neighbour_bearing, uphill, c.params)) {
                 ctl.template transit<ConnectedPhototaxis<X, LeadRole>>();
                 return;
             }
-            c.memory.hill_relative_to_light = wrap_angle(p.uphill_bearing - p.light_bearing);
+            c.memory.hill_relative_to_light = wrap_angle(uphill - p.light_bearing);
             c.memory.hill_remembered = true;
             ctl.template transit<LeadAntiPhototaxis<X>>();
             return;
