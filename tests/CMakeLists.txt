@@ -15,7 +15,9 @@ function(swarmbot_catch_test name)
   target_link_libraries(${name} PRIVATE swarmbot_catch_main swarmbot::core ${arg_LIBS})
   swarmbot_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${arg_LABEL})
+  # --warn NoTests: a test name CTest cannot pass through whole (a ";" splits it) matches no test
+  # case, and Catch2 then fails instead of passing with nothing run.
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${arg_LABEL})
 endfunction()
 
 foreach(dir IN ITEMS unit headers firmware mock socketcan experiment integration evolution hill_crossing fault_sweep package cross bench hil fuzz sanitizers)

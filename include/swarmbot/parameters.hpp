@@ -91,6 +91,9 @@ struct Parameters {
     float orientation_tolerance = deg_to_rad(20.0f);
     float lead_retreat_duration = 6.0f;  // s; the lead's Anti Phototaxis timeout
     float rotate_speed_fraction = 0.5f;
+    // Follower in Rotate: "only red in front" must be read this many ticks running to advance
+    // (follower.hpp, FollowerRotate: one tick of missed green blobs is not an instruction).
+    int advance_confirm_ticks = 3;
 };
 
 }  // namespace swarmbot

@@ -16,7 +16,7 @@ function(swarmbot_firmware_test name prefix)
   target_link_libraries(${name} PRIVATE swarmbot_catch_main_noexcept swarmbot::core)
   swarmbot_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
-  catch_discover_tests(${name} TEST_PREFIX "${prefix}:" PROPERTIES LABELS unit)
+  catch_discover_tests(${name} TEST_PREFIX "${prefix}:" EXTRA_ARGS --warn NoTests PROPERTIES LABELS unit)
 endfunction()
 
 file(GLOB unit_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/unit/*.cpp")

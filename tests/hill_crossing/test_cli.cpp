@@ -243,7 +243,7 @@ TEST_CASE("every bad input exits 2 with one line naming the flag and what it acc
 }
 
 // Found by fuzz_cli (tests/fuzz/regressions/cli/) and while seeding it.
-TEST_CASE("errors stay one line and name the argument as given; one file is one file however it is spelt") {
+TEST_CASE("errors stay one line and name the argument as given, one file is one file however it is spelt") {
     const CliResult newline = parse_cli({"--trials", "3\nx"});
     REQUIRE_FALSE(newline.ok());
     CHECK(newline.error.message.find('\n') == std::string::npos);

@@ -48,7 +48,7 @@ TEST_CASE("proximity: sensor i looks at i * 24 deg counter-clockwise from the gr
     }
 }
 
-TEST_CASE("proximity: walls are seen within the cone; nothing reads 0", "[mock][proximity]") {
+TEST_CASE("proximity: walls are seen within the cone, nothing reads 0", "[mock][proximity]") {
     World w = make_world(bare_params(1));
     REQUIRE_FALSE(w.set_pose(0, 0.158, 1.0, pi_d, 0.0).has_value());  // facing the x = 0 wall
     auto d = proximity_distances(w.state(), 0);

@@ -231,7 +231,7 @@ TEST_CASE("a tick is complete when every board's status of that tick arrived", "
     CHECK_FALSE(a.tick_complete());
 }
 
-TEST_CASE("a tick whose statuses straddle two read cycles still completes; a newer tick restarts the count", "[assembler]") {
+TEST_CASE("a tick whose statuses straddle two read cycles still completes, a newer tick restarts the count", "[assembler]") {
     SnapshotAssembler a;
     SensorFrames f{};
     const std::size_t n = frames_of(sample(10, 0), 9, f);

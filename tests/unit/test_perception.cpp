@@ -53,7 +53,7 @@ TEST_CASE("perception: the gripped neighbour's LEDs, the nearest LED in front, n
     CHECK(p.neighbour_bearing == Approx(0.0f).margin(1e-5));  // centroid of the two near LEDs
 }
 
-TEST_CASE("perception: inclination and uphill bearing from the accelerometer; danger of toppling") {
+TEST_CASE("perception: inclination and uphill bearing from the accelerometer, danger of toppling") {
     const Parameters prm;
     SensorSnapshot s;
     const float g = 9.81f;

@@ -282,13 +282,15 @@ TEST_CASE("Follower Anti Phototaxis: the gripped s-bot's blue wins -> Connected 
     CHECK(h.in<ConnectedPhototaxis<C, FollowerRole>>());
 }
 
-TEST_CASE("Follower Rotate: red left + green right -> clockwise (move left); red right + green left -> anti-clockwise (move right)") {
+TEST_CASE("Follower Rotate: red left + green right -> clockwise (move left), red right + green left -> anti-clockwise (move right)") {
     StateHarness<C> h;
     h.start_in<FollowerRotate<C>>();
+    // Past the connected start hold (behaviours::TrackSteering): ticks of one motion.
+    const int hold_ticks = static_cast<int>(std::lround(h.params.connected_start_hold / h.params.control_period));
     h.percepts = light_ahead();
     h.percepts.turret_angle = pi / 2;  // tracks already pointing left
     gripped_shows(h.percepts, Colour::red, Colour::green);
-    h.step();
+    h.step(hold_ticks + 1);
     CHECK(h.machine.state<FollowerRotate<C>>().last == coordination::RotateInstruction::clockwise);
     CHECK(h.command.left_track_speed > 0.0f);  // drives along tracks pointing left
     // It repeats what it sees: red on its left, green on its right.
@@ -297,15 +299,48 @@ TEST_CASE("Follower Rotate: red left + green right -> clockwise (move left); red
     h.percepts = light_ahead();
     h.percepts.turret_angle = -pi / 2;
     gripped_shows(h.percepts, Colour::green, Colour::red);
-    h.step();
+    h.step(hold_ticks + 1);
     CHECK(h.machine.state<FollowerRotate<C>>().last == coordination::RotateInstruction::anticlockwise);
     CHECK(h.command.left_track_speed > 0.0f);
     CHECK(h.command.leds[2] == Colour::green);
     CHECK(h.command.leds[6] == Colour::red);
-    h.percepts = light_ahead();
-    gripped_shows(h.percepts, Colour::red, Colour::red);  // only red in front
+}
+
+TEST_CASE("Follower Rotate: only red in front on advance_confirm_ticks ticks running -> Responsive Phototaxis") {
+    StateHarness<C> h;
+    REQUIRE(h.params.advance_confirm_ticks == 3);
+    h.start_in<FollowerRotate<C>>();
+    const int hold_ticks = static_cast<int>(std::lround(h.params.connected_start_hold / h.params.control_period));
+    Percepts rotating = light_ahead();
+    rotating.turret_angle = -pi / 2;
+    gripped_shows(rotating, Colour::green, Colour::red);
+    Percepts advance = light_ahead();
+    advance.turret_angle = -pi / 2;
+    gripped_shows(advance, Colour::red, Colour::red);  // only red in front: the green LEDs missed, or "advance"
+    h.percepts = rotating;
+    h.step(hold_ticks + 1);
+    REQUIRE(h.command.left_track_speed > 0.0f);
+    h.percepts = advance;
+    h.step(2);  // two ticks: not yet an instruction; it keeps rotating the swarm-bot
+    CHECK(h.in<FollowerRotate<C>>());
+    CHECK(h.command.left_track_speed > 0.0f);
+    CHECK(h.command.leds[2] == Colour::green);
+    h.percepts = rotating;
+    h.step();
+    h.percepts = advance;
+    h.step(2);
+    CHECK(h.in<FollowerRotate<C>>());  // the run restarted
     h.step();
     CHECK(h.in<FollowerResponsive>());
+}
+
+TEST_CASE("Follower Rotate: the gripped s-bot's blue -> Connected Phototaxis (our addition)") {
+    StateHarness<C> h;
+    h.start_in<FollowerRotate<C>>();
+    h.percepts = light_ahead();
+    gripped_shows(h.percepts, Colour::blue, Colour::blue);  // the lead went on without a stop in Responsive Phototaxis
+    h.step();
+    CHECK(h.in<ConnectedPhototaxis<C, FollowerRole>>());
 }
 
 TEST_CASE("Lead and follower Connected Phototaxis are blue, basic's is red") {

@@ -71,8 +71,10 @@ TEST_CASE("connected coordination: Figure 9, Figure 2 with Connected Phototaxis 
     CHECK(edges.count({"Rotate", "Responsive Phototaxis"}) == 1);
     CHECK(edges.count({"Responsive Phototaxis", "Connected Phototaxis"}) == 1);
     CHECK(edges.count({"Anti Phototaxis", "Connected Phototaxis"}) == 1);  // follower: the lead's blue wins
-    // + Wait -> Self Assemble (linear morphology), + follower Anti Phototaxis -> Connected Phototaxis
-    CHECK(hsm::edge_count<M> == 9 + 2 + 4 + 4 + 1 + 1);
+    CHECK(edges.count({"Rotate", "Connected Phototaxis"}) == 1);  // follower: the lead's blue wins
+    // + Wait -> Self Assemble (linear morphology), + follower Anti Phototaxis and Rotate ->
+    // Connected Phototaxis
+    CHECK(hsm::edge_count<M> == 9 + 2 + 4 + 4 + 1 + 2);
     std::string dot;
     hsm::write_dot<M>([&](const char* s) { dot += s; }, strategies::Coordination::title);
     CHECK(dot.find("label=\"Lead s-bot\"") != std::string::npos);

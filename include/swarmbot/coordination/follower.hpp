@@ -105,25 +105,53 @@ struct FollowerAntiPhototaxis {
 
 // Rotate (red and green LEDs), follower: red front-left and green front-right -> turn the
 // swarm-bot clockwise by moving left; red front-right and green front-left -> anti-clockwise by
-// moving right; only red in front -> Responsive Phototaxis. Repeats what it sees.
+// moving right; only red in front, on Parameters::advance_confirm_ticks ticks running ->
+// Responsive Phototaxis. Repeats what it sees. Our addition to Figure 9: blue perceived ->
+// Connected Phototaxis (the lead can pass through Responsive Phototaxis into Connected
+// Phototaxis within those ticks; a follower that then waited for red would hold the swarm-bot
+// back for good).
+// Why "running": the gripped s-bot shows green on one half only, and the follower sees two or
+// three of those LEDs; when the camera misses blobs (10% each) all of them go unseen in about
+// one tick in a hundred, and a follower taking that for "advance" drives for the light while
+// the lead still rotates the swarm-bot, dragging it onto the hill (camera 10%, 200 trials:
+// swarm-bots toppled in Rotate 6 -> 25 without it).
 template <class X>
 struct FollowerRotate {
     static constexpr const char* name = "Rotate";
-    using transitions = hsm::transitions<FollowerResponsivePhototaxis<X>>;
+    using transitions = hsm::transitions<FollowerResponsivePhototaxis<X>, ConnectedPhototaxis<X, FollowerRole>>;
 
     coordination::RotateInstruction last = coordination::RotateInstruction::none;  // for tests and logs
+    coordination::RotateInstruction moving = coordination::RotateInstruction::none;  // what it does
+    int advance_ticks = 0;  // consecutive ticks reading "advance"
+
+    template <class Control>
+    void enter(ControlContext&, Control&) {
+        moving = coordination::RotateInstruction::none;
+        advance_ticks = 0;
+    }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         using coordination::RotateInstruction;
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
+        if (p.blue.seen && p.blue.distance < prm.neighbour_range) {
+            ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
+            return;
+        }
         last = coordination::read_rotate_instruction(p);
-        const float speed = prm.max_track_speed * prm.rotate_speed_fraction;
-        switch (last) {
-            case RotateInstruction::advance:
+        if (last == RotateInstruction::advance) {
+            if (++advance_ticks >= prm.advance_confirm_ticks) {
                 ctl.template transit<FollowerResponsivePhototaxis<X>>();
                 return;
+            }
+            // not yet: keep doing what it did
+        } else {
+            advance_ticks = 0;
+            moving = last;
+        }
+        const float speed = prm.max_track_speed * prm.rotate_speed_fraction;
+        switch (moving) {
             case RotateInstruction::clockwise:  // seen: red left, green right; move left
                 behaviours::set_led_halves(c.command, -pi / 2, Colour::green, Colour::red);
                 c.steer_connected(pi / 2, speed);
@@ -133,6 +161,7 @@ struct FollowerRotate {
                 c.steer_connected(-pi / 2, speed);
                 return;
             case RotateInstruction::none:
+            case RotateInstruction::advance:  // (never stored in `moving`)
                 behaviours::set_led_halves(c.command, 0.0f, Colour::red, Colour::green);
                 behaviours::stop_tracks(c.command);
                 c.command.turret_rotation_speed = 0.0f;

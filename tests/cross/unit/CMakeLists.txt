@@ -21,7 +21,7 @@ add_executable(test_core_arm "${SWARMBOT_SOURCE_DIR}/tests/catch_main.cpp" ${uni
 target_link_libraries(test_core_arm PRIVATE swarmbot::core Catch2::Catch2)
 swarmbot_warnings(test_core_arm)
 # Test discovery runs the binary at build time, through CMAKE_CROSSCOMPILING_EMULATOR.
-catch_discover_tests(test_core_arm TEST_PREFIX "arm:")
+catch_discover_tests(test_core_arm TEST_PREFIX "arm:" EXTRA_ARGS --warn NoTests)
 
 # The robot's main program for the s-bot (ARMv5TE Linux): built, run with --help under qemu,
 # and sized (run_cross_unit.sh prints arm-linux-gnueabi-size of it).
