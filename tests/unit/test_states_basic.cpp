@@ -315,6 +315,33 @@ TEST_CASE("Self Assemble: o3 > 0.5 and grasping requirements met -> close, conne
     CHECK(h.in<Wait<B>>());
 }
 
+TEST_CASE("Self Assemble: in danger of toppling it drives downhill and does not grip (our addition)") {
+    StateHarness<B> h;
+    h.start_in<SelfAssemble<B>>();
+    h.machine.state<SelfAssemble<B>>().weights = &forward_and_grip;
+    h.percepts = light_ahead();
+    see(h.percepts.red, 0.0f, 0.06f);
+    h.percepts.front_colour = Colour::red;
+    h.percepts.front_distance = 0.06f;
+    h.percepts.gripper.object_between_jaws = true;
+    h.percepts.inclination = deg_to_rad(12.0f);
+    h.percepts.topple_danger = true;
+    h.percepts.uphill_bearing = pi;  // uphill behind: downhill is straight ahead
+    h.step();
+    CHECK(h.command.gripper != GripperCommand::close);
+    CHECK(h.command.left_track_speed > 0.0f);
+    CHECK(h.command.right_track_speed == Approx(h.command.left_track_speed));
+    CHECK(h.all_leds(Colour::green));
+    CHECK(h.in<SelfAssemble<B>>());
+    h.percepts.uphill_bearing = 0.0f;  // uphill ahead: it turns round on the spot
+    h.step();
+    CHECK(h.command.left_track_speed == Approx(-h.command.right_track_speed));
+    CHECK(h.command.left_track_speed != 0.0f);
+    h.percepts.topple_danger = false;  // out of danger: assembles again
+    h.step();
+    CHECK(h.command.gripper == GripperCommand::close);
+}
+
 TEST_CASE("Self Assemble: a failed grip opens the gripper and keeps trying") {
     StateHarness<B> h;
     h.start_in<SelfAssemble<B>>();

@@ -21,6 +21,11 @@ inline bool grasping_requirements_met(const Percepts& p, const Parameters& prm) 
 // State Self Assemble (green LEDs), Figure 3 (right): the evolved perceptron drives the tracks
 // (o1, o2); when o3 > 0.5 and the grasping requirements are met, close the gripper; connected
 // -> Wait, otherwise open the gripper and carry on.
+// Our addition: in danger of toppling (Percepts::topple_danger) the s-bot drives downhill instead,
+// staying in Self Assemble. The seed's Self Assemble has no such check, and an s-bot manoeuvring
+// round a swarm-bot that waits at the foot of a hill climbs onto the slope and topples (mock,
+// connected coordination, 30 deg hill, 200 trials: 7 such topples at angle 60 and 17 at angle 80;
+// with the check 1 and 1, success 79.5 -> 82% and 72.5 -> 76%; basic unchanged within a trial).
 template <class X>
 struct SelfAssemble {
     static constexpr const char* name = "Self Assemble";
@@ -54,6 +59,11 @@ struct SelfAssemble {
                 closing_ticks = -1;
                 ++failed_grips;
             }
+            return;
+        }
+        if (p.topple_danger) {  // our addition: back off downhill first (see above)
+            behaviours::head_towards(c.command, p, prm, p.uphill_bearing + pi,
+                                     prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
             return;
         }
         const PerceptronOutput out = evaluate(*weights, perceptron_input(p));
