@@ -25,7 +25,16 @@ struct Parameters {
     float connected_new_motion_jump = deg_to_rad(30.0f);  // goal change per tick that starts a new motion
     // Independent Phototaxis reduces its maximum speed as a linear function of inclination
     // (seed): speed = max * max(min_speed_fraction, 1 - speed_reduction_per_degree * inclination_deg).
-    float speed_reduction_per_degree = 0.02f;
+    // Half speed at 10 deg. Driving onto a steep slope the s-bot's tilt grows with its speed (about
+    // 1.6 deg per tick at 0.13 m/s onto the 30 deg hill, in the mock), and between the danger
+    // threshold (11 deg) and the tipping angle (13.6 deg) a slower climb leaves more readings to
+    // see the danger: with 2 deg of accelerometer noise one reading 2 deg low was enough to take
+    // the tick that tips it. Measured (coordination, 30 deg at angle 60, seeds 201-500, camera
+    // 10% + accelerometer 2 deg): success 62.3% at 0.02 per degree, 69.7% at 0.05 (seeds 1-200:
+    // lone s-bots toppled in Independent Phototaxis 11 -> 3); without noise 76.3% and 79%
+    // (straight on 79% and 77.3%, at 45 deg 74.3% and 75%). The cost: a lone s-bot crosses the
+    // 10 deg hill slower (median 21.4 -> 27.4 s). Avoid Obstacle uses the same reduction.
+    float speed_reduction_per_degree = 0.05f;
     float min_speed_fraction = 0.3f;
 
     // ---- perception ----

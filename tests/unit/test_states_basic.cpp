@@ -86,6 +86,24 @@ TEST_CASE("Independent Phototaxis: proximity over the threshold -> Avoid Obstacl
     CHECK(h.in<IndependentPhototaxis<B>>());
 }
 
+TEST_CASE("Avoid Obstacle: slower on a slope, danger of toppling -> Anti Phototaxis (our additions)") {
+    StateHarness<B> h;
+    h.start();
+    h.percepts = light_ahead();
+    obstacle_at(h.percepts, 7);  // behind-left (168 deg): it drives ahead, away
+    h.step();
+    REQUIRE(h.in<AvoidObstacle<B>>());
+    h.step();
+    const float flat_speed = h.command.left_track_speed + h.command.right_track_speed;
+    REQUIRE(flat_speed > 0.0f);
+    h.percepts.inclination = deg_to_rad(8.0f);
+    h.step();
+    CHECK(h.command.left_track_speed + h.command.right_track_speed < 0.7f * flat_speed);  // 8 deg: 0.6 of max
+    h.percepts.topple_danger = true;
+    h.step();
+    CHECK(h.in<AntiPhototaxis<B>>());
+}
+
 TEST_CASE("Independent execution only: Anti Phototaxis is never entered") {
     using I = strategies::Independent;
     static_assert(!strategy_machine<I>::contains<AntiPhototaxis<I>>);

@@ -31,11 +31,17 @@ const std::set<std::pair<std::string, std::string>> figure2{
     {"Aggregate", "Self Assemble"},                {"Aggregate", "Assembly Seed"},
     {"Assembly Seed", "Aggregate"},                {"Assembly Seed", "Wait"},
     {"Self Assemble", "Wait"},                     {"Wait", "Connected Phototaxis"}};
+// Figure 2 plus our Avoid Obstacle -> Anti Phototaxis on danger of toppling (avoid_obstacle.hpp).
+std::set<std::pair<std::string, std::string>> figure2_with_additions() {
+    auto edges = figure2;
+    edges.insert({"Avoid Obstacle", "Anti Phototaxis"});
+    return edges;
+}
 }  // namespace
 
 TEST_CASE("basic self-assembly response: Figure 2's states and transitions, starting in Independent Phototaxis") {
     using M = strategy_machine<strategies::Basic>;
-    CHECK(named_edges<strategies::Basic>() == figure2);
+    CHECK(named_edges<strategies::Basic>() == figure2_with_additions());
     CHECK(std::string(M::state_name(M::initial_state())) == "Independent Phototaxis");
     CHECK(state_names<strategies::Basic>() ==
           std::set<std::string>{"Independent Phototaxis", "Avoid Obstacle", "Anti Phototaxis", "Aggregate", "Assembly Seed",
@@ -52,7 +58,7 @@ TEST_CASE("independent execution only: Figure 5, only Independent Phototaxis and
 
 TEST_CASE("preemptive self-assembly: Figure 7, Figure 2's machine starting in Aggregate") {
     using M = strategy_machine<strategies::Preemptive>;
-    CHECK(named_edges<strategies::Preemptive>() == figure2);
+    CHECK(named_edges<strategies::Preemptive>() == figure2_with_additions());
     CHECK(std::string(M::state_name(M::initial_state())) == "Aggregate");
 }
 
@@ -72,9 +78,10 @@ TEST_CASE("connected coordination: Figure 9, Figure 2 with Connected Phototaxis 
     CHECK(edges.count({"Responsive Phototaxis", "Connected Phototaxis"}) == 1);
     CHECK(edges.count({"Anti Phototaxis", "Connected Phototaxis"}) == 1);  // follower: the lead's blue wins
     CHECK(edges.count({"Rotate", "Connected Phototaxis"}) == 1);  // follower: the lead's blue wins
+    CHECK(edges.count({"Avoid Obstacle", "Anti Phototaxis"}) == 1);
     // + Wait -> Self Assemble (linear morphology), + follower Anti Phototaxis and Rotate ->
-    // Connected Phototaxis
-    CHECK(hsm::edge_count<M> == 9 + 2 + 4 + 4 + 1 + 2);
+    // Connected Phototaxis, + Avoid Obstacle -> Anti Phototaxis
+    CHECK(hsm::edge_count<M> == 9 + 2 + 4 + 4 + 1 + 2 + 1);
     std::string dot;
     hsm::write_dot<M>([&](const char* s) { dot += s; }, strategies::Coordination::title);
     CHECK(dot.find("label=\"Lead s-bot\"") != std::string::npos);
