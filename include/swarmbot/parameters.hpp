@@ -30,9 +30,9 @@ struct Parameters {
     // threshold (11 deg) and the tipping angle (13.6 deg) a slower climb leaves more readings to
     // see the danger: with 2 deg of accelerometer noise one reading 2 deg low was enough to take
     // the tick that tips it. Measured (coordination, 30 deg at angle 60, seeds 201-500, camera
-    // 10% + accelerometer 2 deg): success 62.3% at 0.02 per degree, 69.7% at 0.05 (seeds 1-200:
-    // lone s-bots toppled in Independent Phototaxis 11 -> 3); without noise 76.3% and 79%
-    // (straight on 79% and 77.3%, at 45 deg 74.3% and 75%). The cost: a lone s-bot crosses the
+    // 10% + accelerometer 2 deg): success 62.3% at 0.02 per degree, 68% at 0.05 (seeds 1-200:
+    // lone s-bots toppled in Independent Phototaxis 11 -> 3); without noise 76.3% and 80.3%
+    // (straight on 79% and 78.7%, at 45 deg 74.3% and 75.7%). The cost: a lone s-bot crosses the
     // 10 deg hill slower (median 21.4 -> 27.4 s). Avoid Obstacle uses the same reduction.
     float speed_reduction_per_degree = 0.05f;
     float min_speed_fraction = 0.3f;
