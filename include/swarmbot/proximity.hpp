@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "swarmbot/hal.hpp"
@@ -28,24 +29,59 @@ inline constexpr std::array<ProximityCalibrationPoint, 4> proximity_calibration{
 }};
 inline constexpr float proximity_range = 0.20f;  // m, raw reading 0 at and beyond
 
+namespace detail {
+
+// lround() of a finite x in [0, 2^23), without the library call: truncation and x - trunc(x)
+// are exact there, so adding one when the fraction is at least a half rounds half away from
+// zero exactly as lround does.
+inline long round_non_negative(float x) {
+    const long t = static_cast<long>(x);
+    return t + (x - static_cast<float>(t) >= 0.5f ? 1 : 0);
+}
+
+// The logarithms the interpolation of proximity_raw_from_distance() takes of the calibration
+// points: log(distance[i + 1] / distance[i]) and log(raw[i]). They are constants; computing
+// them once, by the same std::log calls on the same arguments, gives the same values as
+// computing them on every reading (where they were most of the cost).
+struct ProximityCalibrationLogs {
+    std::array<float, proximity_calibration.size() - 1> distance_step{};
+    std::array<float, proximity_calibration.size()> raw{};
+};
+inline const ProximityCalibrationLogs& proximity_calibration_logs() {
+    static const ProximityCalibrationLogs logs = [] {
+        const auto& c = proximity_calibration;
+        ProximityCalibrationLogs l;
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            l.raw[i] = std::log(c[i].raw);
+            if (i + 1 < c.size()) l.distance_step[i] = std::log(c[i + 1].distance / c[i].distance);
+        }
+        return l;
+    }();
+    return logs;
+}
+
+}  // namespace detail
+
 // Raw reading for an obstacle at `distance` metres (distance < 0 is treated as contact).
 inline std::uint16_t proximity_raw_from_distance(float distance) {
     const auto& c = proximity_calibration;
     if (!(distance < proximity_range)) return 0;  // also catches NaN
     if (distance <= 0.0f) return proximity_raw_max;
+    // Every value rounded below is in [0, proximity_raw_max].
     if (distance < c.front().distance) {
         float t = distance / c.front().distance;
-        return static_cast<std::uint16_t>(std::lround(proximity_raw_max + t * (c.front().raw - proximity_raw_max)));
+        return static_cast<std::uint16_t>(detail::round_non_negative(proximity_raw_max + t * (c.front().raw - proximity_raw_max)));
     }
     if (distance >= c.back().distance) {
         float t = (proximity_range - distance) / (proximity_range - c.back().distance);
-        return static_cast<std::uint16_t>(std::lround(t * c.back().raw));
+        return static_cast<std::uint16_t>(detail::round_non_negative(t * c.back().raw));
     }
+    const detail::ProximityCalibrationLogs& logs = detail::proximity_calibration_logs();
     for (std::size_t i = 0; i + 1 < c.size(); ++i) {
         if (distance < c[i + 1].distance) {
-            float t = std::log(distance / c[i].distance) / std::log(c[i + 1].distance / c[i].distance);
-            float log_raw = std::log(c[i].raw) + t * (std::log(c[i + 1].raw) - std::log(c[i].raw));
-            return static_cast<std::uint16_t>(std::lround(std::exp(log_raw)));
+            float t = std::log(distance / c[i].distance) / logs.distance_step[i];
+            float log_raw = logs.raw[i] + t * (logs.raw[i + 1] - logs.raw[i]);
+            return static_cast<std::uint16_t>(detail::round_non_negative(std::exp(log_raw)));
         }
     }
     return 0;
