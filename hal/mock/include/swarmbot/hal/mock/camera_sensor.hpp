@@ -18,6 +18,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "swarmbot/hal.hpp"
 #include "swarmbot/random.hpp"
 #include "swarmbot/hal/mock/geometry.hpp"
@@ -60,6 +64,77 @@ inline bool may_occlude(double ax, double ay, double a2, double bx, double by, d
         return ex * ex + ey * ey < lim;
     }
     return b2 * a2 - p * p < lim * a2;
+}
+
+// For the candidates c = index[k], k in [0, n): bearing[k] = wrap_angle_f(fast_atan2(y[c], x[c]) -
+// heading) and distance[k] = float(sqrt(d2[c])) (d2 >= 0), the arithmetic of every kept blob.
+// With SSE2 (every x86-64) pairs are computed in the two lanes of a vector: each lane does the
+// same IEEE operations as the scalar functions, in the same order, so the results are the same
+// bit for bit, and masks replace the branches (the quadrant of a blob is unpredictable, so
+// they were mispredicted often). The selects are exact: max/min return the operand the scalar
+// comparisons pick; v - (mask & c) and v + (mask & c) are v where the mask is clear (adding
+// +0.0 is exact but for v = -0.0, which cannot occur where it is used); negation is an exclusive
+// or of the sign bit. A pair with an angle more than one turn out (wrap_angle's fmod case,
+// which a difference of two wrapped angles never reaches) and an odd last one go through the
+// scalar functions.
+inline void blob_geometry(const double* x, const double* y, const double* d2, const std::uint16_t* index,
+                          std::size_t n, double heading, float* bearing, float* distance) {
+    std::size_t k = 0;
+#if defined(__SSE2__)
+    const __m128d sign = _mm_set1_pd(-0.0), zero = _mm_setzero_pd();
+    const __m128d half_pi = _mm_set1_pd(0.5 * pi_d), pi = _mm_set1_pd(pi_d), minus_pi = _mm_set1_pd(-pi_d);
+    const __m128d two_pi = _mm_set1_pd(two_pi_d), four_pi = _mm_set1_pd(2.0 * two_pi_d);
+    const __m128d minus_two_pi = _mm_set1_pd(-two_pi_d), h = _mm_set1_pd(heading);
+    const __m128 pi_f = _mm_set1_ps(3.14159265358979323846f), two_pi_f = _mm_set1_ps(2.0f * 3.14159265358979323846f);
+    for (; k + 2 <= n; k += 2) {
+        const std::size_t c0 = index[k], c1 = index[k + 1];
+        const __m128d vx = _mm_loadh_pd(_mm_load_sd(x + c0), x + c1);
+        const __m128d vy = _mm_loadh_pd(_mm_load_sd(y + c0), y + c1);
+        const __m128d vd = _mm_loadh_pd(_mm_load_sd(d2 + c0), d2 + c1);
+        // fast_atan2: hi = ax > ay ? ax : ay is max(ax, ay), lo = ax > ay ? ay : ax is min(ay, ax);
+        // r >= +0 before the quadrant is applied.
+        const __m128d ax = _mm_andnot_pd(sign, vx), ay = _mm_andnot_pd(sign, vy);
+        const __m128d hi = _mm_max_pd(ax, ay), lo = _mm_min_pd(ay, ax);
+        const __m128d a = _mm_div_pd(lo, hi), s = _mm_mul_pd(a, a);
+        __m128d p = _mm_add_pd(_mm_set1_pd(-0.0851330), _mm_mul_pd(s, _mm_set1_pd(0.0208351)));
+        p = _mm_add_pd(_mm_set1_pd(0.1801410), _mm_mul_pd(s, p));
+        p = _mm_add_pd(_mm_set1_pd(-0.3302995), _mm_mul_pd(s, p));
+        p = _mm_add_pd(_mm_set1_pd(0.9998660), _mm_mul_pd(s, p));
+        __m128d r = _mm_mul_pd(a, p);
+        const __m128d steep = _mm_cmpgt_pd(ay, ax);
+        r = _mm_or_pd(_mm_and_pd(steep, _mm_sub_pd(half_pi, r)), _mm_andnot_pd(steep, r));
+        const __m128d west = _mm_cmplt_pd(vx, zero);
+        r = _mm_or_pd(_mm_and_pd(west, _mm_sub_pd(pi, r)), _mm_andnot_pd(west, r));
+        r = _mm_xor_pd(r, _mm_and_pd(_mm_cmplt_pd(vy, zero), sign));
+        r = _mm_andnot_pd(_mm_cmpeq_pd(hi, zero), r);  // fast_atan2(0, 0) = +0.0
+        const __m128d b = _mm_sub_pd(r, h);
+        // wrap_angle: b when in [-pi, pi); else t = b + pi is >= 2 pi or < 0 (rounding is
+        // monotone), and within one turn of [0, 2 pi) (checked) it is t - 2 pi or t + 2 pi, - pi.
+        const __m128d in_range = _mm_and_pd(_mm_cmpge_pd(b, minus_pi), _mm_cmplt_pd(b, pi));
+        const __m128d t = _mm_add_pd(b, pi);
+        if (_mm_movemask_pd(_mm_and_pd(_mm_cmpgt_pd(t, minus_two_pi), _mm_cmplt_pd(t, four_pi))) != 3) {
+            for (std::size_t l = k; l < k + 2; ++l)
+                bearing[l] = wrap_angle_f(fast_atan2(y[index[l]], x[index[l]]) - heading);
+        } else {
+            __m128d w = _mm_sub_pd(t, _mm_and_pd(_mm_cmpge_pd(t, two_pi), two_pi));  // t - 2 pi (>= +0), or t
+            w = _mm_add_pd(w, _mm_and_pd(_mm_cmplt_pd(w, zero), two_pi));         // w < 0: w + 2 pi
+            w = _mm_sub_pd(w, pi);
+            w = _mm_sub_pd(w, _mm_and_pd(_mm_cmpge_pd(w, pi), two_pi));  // w >= pi: -pi (pi - 2 pi is exact)
+            w = _mm_or_pd(_mm_and_pd(in_range, b), _mm_andnot_pd(in_range, w));
+            // wrap_angle_f: round to float, keep the half-open range (pi_f - 2 pi_f = -pi_f exactly).
+            __m128 f = _mm_cvtpd_ps(w);
+            f = _mm_sub_ps(f, _mm_and_ps(_mm_cmpge_ps(f, pi_f), two_pi_f));
+            _mm_storel_pi(reinterpret_cast<__m64*>(bearing + k), f);
+        }
+        // sqrtpd is the same correctly rounded square root as std::sqrt (whose argument is >= 0).
+        _mm_storel_pi(reinterpret_cast<__m64*>(distance + k), _mm_cvtpd_ps(_mm_sqrt_pd(vd)));
+    }
+#endif
+    for (; k < n; ++k) {
+        const std::size_t c = index[k];
+        bearing[k] = wrap_angle_f(fast_atan2(y[c], x[c]) - heading);
+        distance[k] = static_cast<float>(std::sqrt(d2[c]));
+    }
 }
 
 // Cost: the observer's neighbours are gathered once; every lit LED in range becomes a candidate;
@@ -191,6 +266,7 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
     // Only ranks below `need` are used when no blob can be missed.
     const std::size_t need = miss > 0.0 ? m : (m < max_blobs ? m : max_blobs);
     std::uint16_t order[cap];
+    order[0] = 0;  // GCC cannot see that ranks [0, need) are all written below (-Wmaybe-uninitialized)
     if (m <= 64) {
         // Ranks are counted a block of 24 candidates at a time (the usual count fits one
         // block): each key[j] is compared with the whole block at once and the counts stay in
@@ -230,14 +306,26 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         for (std::size_t v = 0; v < need; ++v) order[v] = visible[key[v] & 0xFFFFu];
     }
 
-    std::size_t kept = 0;
-    for (std::size_t rank = 0; rank < need && kept < max_blobs; ++rank) {
-        const std::size_t c = order[rank];
-        if (miss > 0.0 && noise.chance(static_cast<float>(miss))) continue;
-        Blob& blob = out.blobs[kept++];
-        blob.colour = cand_colour[c];
-        blob.bearing = wrap_angle_f(fast_atan2(led_y[c], led_x[c]) - self.heading);
-        blob.distance = static_cast<float>(std::sqrt(cand_d2[c]));
+    // The kept candidates in rank order: the first `need` without misses, else those the noise
+    // spares (drawn in rank order, up to max_blobs kept); then their bearings and distances.
+    const std::uint16_t* kept_c = order;
+    std::uint16_t spared[max_blobs];
+    std::size_t kept = need;
+    if (miss > 0.0) {
+        kept = 0;
+        for (std::size_t rank = 0; rank < need && kept < max_blobs; ++rank) {
+            if (noise.chance(static_cast<float>(miss))) continue;
+            spared[kept++] = order[rank];
+        }
+        kept_c = spared;
+    }
+    float bearing[max_blobs], distance[max_blobs];
+    blob_geometry(led_x, led_y, cand_d2, kept_c, kept, self.heading, bearing, distance);
+    for (std::size_t k = 0; k < kept; ++k) {
+        Blob& blob = out.blobs[k];
+        blob.colour = cand_colour[kept_c[k]];
+        blob.bearing = bearing[k];
+        blob.distance = distance[k];
     }
     out.count = static_cast<std::uint8_t>(kept);
     for (std::size_t k = kept; k < max_blobs; ++k) out.blobs[k] = Blob{};
