@@ -80,17 +80,35 @@ public:
     // `entry(i)` gives item i's entry, for i in [0, n), n <= capacity.
     template <class EntryOf>
     void rebuild(std::size_t n, EntryOf&& entry) {
+        bool starts_current = false;
         if (built_ && n == count_) {
-            // Fresh entries in place (right if no item changed cell) and every item's new cell.
+            // Every item's new cell. start_[c] counts the items in cells below c, so an item
+            // moving from cell a to cell b changes it by one on (a, b] (or (b, a]): it is kept
+            // current that way while the cells crossed are few (robots move little between
+            // rebuilds), rather than rewritten over every cell of the grid.
             bool moved = false;
+            std::size_t budget = start_.size();
             for (std::size_t i = 0; i < n; ++i) {
-                const GridEntry e = entry(i);
-                const auto c = static_cast<std::uint32_t>(cell_index(e.position));
-                moved |= c != cell_of_[i];
+                const auto c = static_cast<std::uint32_t>(cell_index(entry(i).position));
+                const std::uint32_t old = cell_of_[i];
+                if (c == old) continue;
+                moved = true;
                 cell_of_[i] = c;
-                items_[slot_[i]] = e;
+                const std::uint32_t lo = c < old ? c : old, hi = c < old ? old : c;
+                if (hi - lo > budget) {
+                    budget = 0;
+                    continue;
+                }
+                budget -= hi - lo;
+                const std::uint32_t step = c < old ? 1u : ~0u;  // + 1 or - 1 (modulo 2^32)
+                for (std::uint32_t q = lo + 1; q <= hi; ++q) start_[q] += step;
             }
-            if (!moved) return;  // same cells: same order
+            if (!moved) {
+                // Same cells, same order: only the entries are fresh.
+                for (std::size_t i = 0; i < n; ++i) items_[slot_[i]] = entry(i);
+                return;
+            }
+            starts_current = budget > 0;
             // The previous order is sorted by the old cells; robots move little between
             // rebuilds, so it is nearly sorted by the new ones and an insertion sort finishes
             // it in about n steps. Past a budget of moves (items moved far) it gives up and
@@ -103,6 +121,14 @@ public:
             sort_full(n);
         }
         // order_[k] is the item in position k; start_[c] the first position of cell c or after.
+        if (starts_current) {
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::uint32_t i = order_[k];
+                items_[k] = entry(i);
+                slot_[i] = static_cast<std::uint32_t>(k);
+            }
+            return;
+        }
         std::size_t next_cell = 0;
         for (std::size_t k = 0; k < n; ++k) {
             const std::uint32_t i = order_[k];
