@@ -250,11 +250,30 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
             }
         }
     }
+    // The sort key of the v-th visible candidate (see below).
+    auto sort_key = [&](std::size_t c, std::size_t v) {
+        const float f = static_cast<float>(cand_d2[c]);
+        std::int32_t bits;
+        std::memcpy(&bits, &f, sizeof bits);
+        return (bits & ~std::int32_t{63}) | static_cast<std::int32_t>(v);
+    };
+    // The visible candidates in generation order. With at most 64 candidates (the usual case)
+    // their keys are made in the same pass (a hidden one's is overwritten by the next).
     std::uint16_t visible[cap];
+    std::int32_t key[72];  // the keys for at most 64, rounded up to whole blocks of 24 (below)
+    const bool keyed = n <= 64;
     std::size_t m = 0;
-    for (std::size_t c = 0; c < n; ++c) {
-        visible[m] = static_cast<std::uint16_t>(c);
-        m += hidden[c] ? 0 : 1;
+    if (keyed) {
+        for (std::size_t c = 0; c < n; ++c) {
+            visible[m] = static_cast<std::uint16_t>(c);
+            key[m] = sort_key(c, m);
+            m += hidden[c] ? 0 : 1;
+        }
+    } else {
+        for (std::size_t c = 0; c < n; ++c) {
+            visible[m] = static_cast<std::uint16_t>(c);
+            m += hidden[c] ? 0 : 1;
+        }
     }
 
     // Nearest first. The sort key is the squared distance as a float with its 6 low mantissa
@@ -274,14 +293,9 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         // above any real one (squared distances are far below float bit pattern 0x7fffffff);
         // the padding's counts are not used.
         constexpr std::size_t block = 24;
-        std::int32_t key[72];  // 64 rounded up to whole blocks
         const std::size_t padded = (m + block - 1) / block * block;
-        for (std::size_t v = 0; v < m; ++v) {
-            const float f = static_cast<float>(cand_d2[visible[v]]);
-            std::int32_t bits;
-            std::memcpy(&bits, &f, sizeof bits);
-            key[v] = (bits & ~std::int32_t{63}) | static_cast<std::int32_t>(v);
-        }
+        if (!keyed)
+            for (std::size_t v = 0; v < m; ++v) key[v] = sort_key(visible[v], v);
         for (std::size_t v = m; v < padded; ++v) key[v] = std::numeric_limits<std::int32_t>::max();
         for (std::size_t v0 = 0; v0 < padded; v0 += block) {
             std::int32_t rank[block] = {};
@@ -295,15 +309,15 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         }
     } else {
         // Same order with a wider index field.
-        std::uint64_t key[cap];
+        std::uint64_t wide_key[cap];
         for (std::size_t v = 0; v < m; ++v) {
             const float f = static_cast<float>(cand_d2[visible[v]]);
             std::uint32_t bits;
             std::memcpy(&bits, &f, sizeof bits);
-            key[v] = (static_cast<std::uint64_t>(bits & ~std::uint32_t{63}) << 32) | v;
+            wide_key[v] = (static_cast<std::uint64_t>(bits & ~std::uint32_t{63}) << 32) | v;
         }
-        std::partial_sort(key, key + need, key + m);
-        for (std::size_t v = 0; v < need; ++v) order[v] = visible[key[v] & 0xFFFFu];
+        std::partial_sort(wide_key, wide_key + need, wide_key + m);
+        for (std::size_t v = 0; v < need; ++v) order[v] = visible[wide_key[v] & 0xFFFFu];
     }
 
     // The kept candidates in rank order: the first `need` without misses, else those the noise
