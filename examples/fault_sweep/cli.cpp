@@ -3,23 +3,17 @@
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
-#include <fcntl.h>
-#include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <limits>
 #include <string_view>
 #include <thread>
 
+#include "output_path.hpp"
 #include "swarmbot/experiment/scenario_flags.hpp"
 
 namespace swarmbot::fault_sweep {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr std::size_t max_trials = 100000;
 constexpr std::size_t max_soak_trials = 10000000;
@@ -56,23 +50,10 @@ bool is_known_flag(const std::string& a) {
     return false;
 }
 
-// The output goes through a temporary file in the same directory renamed into place, so what
-// must work is creating a file there: try it now rather than after the trials.
+// Checked now rather than after the trials (hill_crossing::output_path_problem).
 std::optional<std::string> check_output_path(const std::string& path) {
-    auto problem = [](const std::string& p) { return "--json: " + p + "; expected " + accepts("--json"); };
-    if (path.empty()) return problem("empty path");
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) return problem("'" + path + "' is a directory");
-    fs::path dir = fs::path(path).parent_path();
-    if (dir.empty()) dir = ".";
-    if (!fs::is_directory(dir, ec)) return problem("'" + dir.string() + "' is not an existing directory");
-    if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0)
-        return problem("'" + path + "' is not writable (" + std::strerror(errno) + ")");
-    std::string probe = (dir / ".fault_sweep-probe-XXXXXX").string();
-    const int fd = ::mkstemp(probe.data());
-    if (fd < 0) return problem("cannot create files in '" + dir.string() + "' (" + std::strerror(errno) + ")");
-    ::close(fd);
-    ::unlink(probe.c_str());
+    if (auto problem = hill_crossing::output_path_problem(path, ".fault_sweep-probe-"))
+        return "--json: " + *problem + "; expected " + accepts("--json");
     return std::nullopt;
 }
 

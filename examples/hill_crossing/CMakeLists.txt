@@ -10,6 +10,7 @@ add_library(hill_crossing_lib STATIC
   csv.cpp
   fsm_print.cpp
   json_io.cpp
+  output_path.cpp
   progress.cpp
   replay_html.cpp
   replay_template.cpp

@@ -4,20 +4,17 @@
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <string_view>
 #include <system_error>
 #include <thread>
 
+#include "output_path.hpp"
 #include "swarmbot/experiment/scenario_flags.hpp"
 
 namespace swarmbot::hill_crossing {
@@ -95,23 +92,8 @@ CliResult bad_value(std::string_view flag, const std::string& value) {
 }
 
 std::optional<std::string> check_output_path(const std::string& flag, const std::string& path) {
-    auto problem = [&](const std::string& p) { return flag + ": " + p + "; expected " + accepts(flag); };
-    if (path.empty()) return problem("empty path");
-    std::error_code ec;
-    const fs::path p(path);
-    if (fs::is_directory(p, ec)) return problem(in_quotes(path) + " is a directory");
-    fs::path dir = p.parent_path();
-    if (dir.empty()) dir = ".";
-    if (!fs::is_directory(dir, ec)) return problem(in_quotes(dir.string()) + " is not an existing directory");
-    if (fs::exists(p, ec) && ::access(path.c_str(), W_OK) != 0)
-        return problem(in_quotes(path) + " is not writable (" + std::strerror(errno) + ")");
-    // The output is written to a temporary file in the same directory and renamed over the
-    // target, so what must be possible is creating a file there: try it.
-    std::string probe = (dir / ".hill_crossing-probe-XXXXXX").string();
-    const int fd = ::mkstemp(probe.data());
-    if (fd < 0) return problem("cannot create files in " + in_quotes(dir.string()) + " (" + std::strerror(errno) + ")");
-    ::close(fd);
-    ::unlink(probe.c_str());
+    if (auto problem = output_path_problem(path, ".hill_crossing-probe-"))
+        return flag + ": " + *problem + "; expected " + accepts(flag);
     return std::nullopt;
 }
 

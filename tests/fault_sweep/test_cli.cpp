@@ -88,6 +88,7 @@ TEST_CASE("fault_sweep cli: each bad argument exits 2 with one line naming it, a
         {{"--json", dir.file("missing/out.json")}, "--json"},
         {{"--json", dir.path.string()}, "--json"},
         {{"--json", ""}, "--json"},
+        {{"--json", dir.file("no\nsuch\rdir/out.json")}, "--json"},  // control bytes shown as \xNN: one line
         {{"--bogus"}, "--bogus"},
         {{"--trials", "2", "stray"}, "stray"},
     };

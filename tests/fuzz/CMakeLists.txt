@@ -78,7 +78,7 @@ if(TARGET swarmbot_hal_mock)
     set(hc_includes ${mock_includes} ${PROJECT_SOURCE_DIR}/experiment/include ${hc_dir})
     set(hc_globs ${mock_globs} "${PROJECT_SOURCE_DIR}/experiment/include/*.hpp" "${hc_dir}/*.hpp")
     # hill_crossing's command line.
-    swarmbot_fuzz_target(cli SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cli.cpp ${hc_dir}/cli.cpp MAX_LEN 512
+    swarmbot_fuzz_target(cli SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cli.cpp ${hc_dir}/cli.cpp ${hc_dir}/output_path.cpp MAX_LEN 512
       DICT cli.dict INCLUDES ${hc_includes} DEPENDS_GLOB ${hc_globs})
     # The merge of hill_crossing --json documents.
     swarmbot_fuzz_target(json SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_json.cpp ${hc_dir}/json_io.cpp MAX_LEN 8192
