@@ -300,6 +300,17 @@ TEST_CASE("Assembly Seed: red seen only after the timeout does not revert (it is
 namespace {
 // A network that drives straight ahead and always wants to grip (test weights, not evolved).
 constexpr PerceptronWeights forward_and_grip{0, 0, 0, 0, 1.0f, 0, 0, 0, 0, 1.0f, 0, 0, 0, 0, 5.0f};
+// Self Assemble with `weights`, a red LED 6 cm ahead and something between the jaws: the
+// grasping requirements are met.
+void start_in_reach_of_red(StateHarness<B>& h, const PerceptronWeights& weights = forward_and_grip) {
+    h.start_in<SelfAssemble<B>>();
+    h.machine.state<SelfAssemble<B>>().weights = &weights;
+    h.percepts = light_ahead();
+    see(h.percepts.red, 0.0f, 0.06f);
+    h.percepts.front_colour = Colour::red;
+    h.percepts.front_distance = 0.06f;
+    h.percepts.gripper.object_between_jaws = true;
+}
 }
 
 TEST_CASE("Self Assemble: the perceptron's o1, o2 drive the tracks") {
@@ -318,13 +329,7 @@ TEST_CASE("Self Assemble: the perceptron's o1, o2 drive the tracks") {
 
 TEST_CASE("Self Assemble: o3 > 0.5 and grasping requirements met -> close, connected -> Wait") {
     StateHarness<B> h;
-    h.start_in<SelfAssemble<B>>();
-    h.machine.state<SelfAssemble<B>>().weights = &forward_and_grip;
-    h.percepts = light_ahead();
-    see(h.percepts.red, 0.0f, 0.06f);
-    h.percepts.front_colour = Colour::red;
-    h.percepts.front_distance = 0.06f;
-    h.percepts.gripper.object_between_jaws = true;
+    start_in_reach_of_red(h);
     h.step();
     CHECK(h.command.gripper == GripperCommand::close);
     h.percepts.gripper.connected = true;
@@ -335,13 +340,7 @@ TEST_CASE("Self Assemble: o3 > 0.5 and grasping requirements met -> close, conne
 
 TEST_CASE("Self Assemble: in danger of toppling it drives downhill and does not grip (our addition)") {
     StateHarness<B> h;
-    h.start_in<SelfAssemble<B>>();
-    h.machine.state<SelfAssemble<B>>().weights = &forward_and_grip;
-    h.percepts = light_ahead();
-    see(h.percepts.red, 0.0f, 0.06f);
-    h.percepts.front_colour = Colour::red;
-    h.percepts.front_distance = 0.06f;
-    h.percepts.gripper.object_between_jaws = true;
+    start_in_reach_of_red(h);
     h.percepts.inclination = deg_to_rad(12.0f);
     h.percepts.topple_danger = true;
     h.percepts.uphill_bearing = pi;  // uphill behind: downhill is straight ahead
@@ -402,13 +401,7 @@ TEST_CASE("Self Assemble: a green s-bot between the jaws (nearer than the red on
 TEST_CASE("Self Assemble: a zero network with o3 = 0.5 never closes the gripper") {
     constexpr PerceptronWeights zero{};
     StateHarness<B> h;
-    h.start_in<SelfAssemble<B>>();
-    h.machine.state<SelfAssemble<B>>().weights = &zero;
-    h.percepts = light_ahead();
-    see(h.percepts.red, 0.0f, 0.06f);
-    h.percepts.front_colour = Colour::red;
-    h.percepts.front_distance = 0.06f;
-    h.percepts.gripper.object_between_jaws = true;
+    start_in_reach_of_red(h, zero);
     h.step(10);
     CHECK(h.command.gripper != GripperCommand::close);
 }
