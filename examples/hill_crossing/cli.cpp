@@ -78,9 +78,9 @@ std::string printable_argument(std::string_view text) {
     return out;
 }
 
-namespace {
-
 std::string in_quotes(std::string_view text) { return "'" + printable_argument(text) + "'"; }
+
+namespace {
 
 CliResult fail(std::string_view flag, const std::string& problem) {
     CliResult r;

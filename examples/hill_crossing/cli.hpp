@@ -55,6 +55,8 @@ CliResult parse_cli(const std::vector<std::string>& args);
 // An argument as errors show it: control bytes (newline, carriage return, ...) as \xNN, so that
 // an error is always one line.
 std::string printable_argument(std::string_view text);
+// printable_argument(text) in single quotes, as errors name files and values.
+std::string in_quotes(std::string_view text);
 
 // Number of cores, at least 1 (the default of --jobs).
 std::size_t default_jobs();

@@ -13,12 +13,6 @@ namespace swarmbot::hill_crossing {
 
 namespace {
 // Built by appending: GCC 12 warns (-Wrestrict, falsely) on "literal" + std::string chains here.
-std::string in_quotes(const std::string& text) {
-    std::string out = "'";
-    out += printable_argument(text);
-    out += '\'';
-    return out;
-}
 std::string with_reason(std::string what, const char* reason) {
     what += " (";
     what += reason;

@@ -37,6 +37,11 @@ inline RotateInstruction read_rotate_instruction(const Percepts& p) {
     if (p.red.gripped_seen && !p.green.gripped_seen) return RotateInstruction::advance;
     return RotateInstruction::none;
 }
+// The s-bot it grips (or another member) shows blue: the lead has gone on to Connected
+// Phototaxis, and so does this follower, from whichever extension state it is in.
+inline bool go_signalled(const Percepts& p, const Parameters& prm) {
+    return p.blue.seen && p.blue.distance < prm.neighbour_range;
+}
 }  // namespace coordination
 
 // Responsive Phototaxis (red LEDs), follower: collective phototaxis; hill detected (confirmed
@@ -60,7 +65,7 @@ struct FollowerResponsivePhototaxis {
         const bool hill_confirmed = hill.observe(p, c.params);
         behaviours::set_leds(c.command, Colour::red);
         c.command.gripper = GripperCommand::hold;
-        if (p.blue.seen && p.blue.distance < c.params.neighbour_range) {
+        if (coordination::go_signalled(p, c.params)) {
             ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
             return;
         }
@@ -91,7 +96,7 @@ struct FollowerAntiPhototaxis {
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
         behaviours::set_leds(c.command, Colour::green);
-        if (p.blue.seen && p.blue.distance < prm.neighbour_range) {
+        if (coordination::go_signalled(p, prm)) {
             ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
             return;
         }
@@ -135,7 +140,7 @@ struct FollowerRotate {
         using coordination::RotateInstruction;
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
-        if (p.blue.seen && p.blue.distance < prm.neighbour_range) {
+        if (coordination::go_signalled(p, prm)) {
             ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
             return;
         }

@@ -74,10 +74,11 @@ inline float lead_rotation_error(const Percepts& p, const Memory& m) {
 }  // namespace coordination
 
 // Responsive Phototaxis (red LEDs), lead: collective phototaxis while checking any hill met
-// (measured over a few ticks: coordination::HillMeasurement). Hill appropriate -> Connected Phototaxis, no further checks. Not appropriate -> remember the
-// hill's orientation relative to the light -> Anti Phototaxis. Green perceived (a follower met
-// the hill first) -> Anti Phototaxis, estimating the hill as lying towards the nearest follower
-// (hill orientation perpendicular to the swarm-bot's axis).
+// (measured over a few ticks: coordination::HillMeasurement). Hill appropriate -> Connected
+// Phototaxis, no further checks. Not appropriate -> remember the hill's orientation relative to
+// the light -> Anti Phototaxis. Green perceived (a follower met the hill first) -> Anti
+// Phototaxis, estimating the hill as lying towards the nearest follower (hill orientation
+// perpendicular to the swarm-bot's axis).
 template <class X>
 struct LeadResponsivePhototaxis {
     static constexpr const char* name = "Responsive Phototaxis";
