@@ -45,12 +45,70 @@ inline void set_invitation_leds(ActuatorCommands& cmd, Morphology m, const Perce
     for (std::size_t i = led_count / 2 - 1; i <= led_count / 2 + 1; ++i) cmd.leds[i] = Colour::red;
 }
 
-// Assembly Seed and Wait: latch `gripped_by_another` once an s-bot is seen gripping this one
-// (Percepts::red_attached), then light the invitation.
-inline void invite_grips(ActuatorCommands& cmd, Morphology m, const Percepts& p, bool& gripped_by_another,
-                         bool signal_grip = false) {
-    if (p.red_attached) gripped_by_another = true;
-    set_invitation_leds(cmd, m, p, gripped_by_another, signal_grip);
+// What an s-bot that invites grips (Assembly Seed, Wait) remembers of the s-bots gripping it.
+struct GripInvitation {
+    bool gripped_by_another = false;  // linear: an s-bot has gripped this one; invite no more
+    float first_grip_bearing = 0.0f;  // turret frame: where that s-bot's grip signal was
+    std::uint64_t first_grip_tick = 0;
+    int release_ticks = 0;            // > 0 while asking a second gripper to let go
+    float release_bearing = 0.0f;     // turret frame: where the second gripper is
+};
+
+// Linear morphology, the held side of a branch. Two s-bots that close on a seed within a tick
+// or two of each other, before it goes dark, both hold it: the lead ends up in the middle of a
+// "V" or a line, and the lead/follower protocol (which assumes the lead at one end) cannot rotate
+// it (mock, coordination, 30 deg hill at angle 60, 200 trials: 15 of 36 failures). The grippers
+// resolve it themselves when they see each other's grip signal (wait.hpp); from more than about
+// 90 deg apart they cannot (the held s-bot hides the other). The held s-bot sees both grip
+// signals, so it asks the second to let go: for Parameters::release_signal_ticks it lights green
+// the LEDs within 45 deg of the second gripper's signal and blue the others. A gripper's own
+// facing LED (the held ring's nearest) is then green for the second and blue for the first: a
+// grip may sit 20 deg off the gripper axis, so the signal LED is up to about 17 deg off the line
+// of centres, and the facing LED is within 22.5 deg of that line; within 40 deg of the signal
+// in all, against more than 90 - 40 deg from the other gripper's. Blue is harmless here: only a
+// follower of a moving swarm-bot reads it.
+inline void note_grips(GripInvitation& inv, const Percepts& p, const Parameters& prm, std::uint64_t tick) {
+    for (std::size_t k = 0; k < p.attached_count; ++k) {
+        const float b = p.attached_bearings[k];
+        if (!inv.gripped_by_another) {
+            inv.gripped_by_another = true;
+            inv.first_grip_bearing = b;
+            inv.first_grip_tick = tick;
+            continue;
+        }
+        const float round = wrap_angle(b - inv.first_grip_bearing);
+        if (inv.release_ticks > 0 || std::fabs(round) < prm.second_grip_separation) continue;
+        // Of two grips within a grip signal of each other, the gripper lying anti-clockwise of
+        // the other lets go: the one the grippers' own rule picks (each sees the other's signal
+        // on its left exactly when it is that one). A later grip is the one that lets go.
+        const bool together = tick - inv.first_grip_tick <= static_cast<std::uint64_t>(prm.grip_signal_ticks);
+        const bool release_first = together && round < 0.0f;
+        inv.release_ticks = prm.release_signal_ticks;
+        inv.release_bearing = release_first ? inv.first_grip_bearing : b;
+        if (release_first) inv.first_grip_bearing = b;
+    }
+}
+
+inline void set_release_leds(ActuatorCommands& cmd, float bearing) {
+    for (std::size_t i = 0; i < led_count; ++i) {
+        cmd.leds[i] = std::fabs(wrap_angle(led_bearing(i) - bearing)) <= pi / 4 + 1e-3f ? Colour::green : Colour::blue;
+    }
+}
+
+// Assembly Seed and Wait: note who grips this s-bot (Percepts::attached_bearings), then light
+// the invitation, or, linear, the request to a second gripper to let go.
+inline void invite_grips(ActuatorCommands& cmd, Morphology m, const Percepts& p, GripInvitation& inv,
+                         const Parameters& prm, std::uint64_t tick, bool signal_grip = false) {
+    if (m == Morphology::any) {
+        set_leds(cmd, Colour::red);
+        return;
+    }
+    note_grips(inv, p, prm, tick);
+    set_invitation_leds(cmd, m, p, inv.gripped_by_another, signal_grip);
+    if (inv.release_ticks > 0) {
+        set_release_leds(cmd, inv.release_bearing);
+        --inv.release_ticks;
+    }
 }
 
 // LEDs within 90 degrees of `bearing` get `towards`, the others `away` (Rotate's signal).

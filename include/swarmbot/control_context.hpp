@@ -16,9 +16,10 @@ struct Memory {
     // Set when this s-bot stayed Assembly Seed until the timeout: in the connected
     // coordination strategy it continues as the lead s-bot; otherwise as a follower.
     bool seeded = false;
-    // Linear morphology: another s-bot has gripped this one since it last became a seed or
-    // assembled (so it invites no more grips). Reset by Assembly Seed and Self Assemble on entry.
-    bool gripped_by_another = false;
+    // Who has gripped this one since it last became a seed or assembled (linear morphology: it
+    // invites no more grips, and asks a second gripper to let go). Reset by Assembly Seed and
+    // Self Assemble on entry.
+    behaviours::GripInvitation invitation{};
     // Lead s-bot: the remembered hill orientation, as the direction of steepest ascent measured
     // relative to the bearing of the light (so it stays valid while the swarm-bot rotates).
     bool hill_remembered = false;

@@ -54,6 +54,13 @@ struct Parameters {
     float held_ring_sector = deg_to_rad(50.0f);
     // Linear morphology: ticks an s-bot that has just gripped shows red at its gripper (wait.hpp).
     int grip_signal_ticks = 5;
+    // Attached LEDs this close in bearing are one s-bot's (perception.hpp, note_attached).
+    float same_ring_separation = deg_to_rad(60.0f);
+    // Linear morphology, the held side of a branch (behaviours::GripInvitation): a second grip
+    // signal at least this far round from the first is a second s-bot gripping this one...
+    float second_grip_separation = deg_to_rad(90.0f);
+    // ...and this s-bot asks it to let go for this many ticks.
+    int release_signal_ticks = 10;
     float gripped_led_range = 0.16f;  // m; a follower's gripped neighbour's LEDs are nearer than this...
     float gripped_led_sector = deg_to_rad(75.0f);  // ...and within this bearing of the gripper
     // Danger of toppling: inclination beyond which a lone s-bot retreats. It must lie above the
@@ -94,6 +101,9 @@ struct Parameters {
     float grasp_max_distance = 0.09f;           // m; red LED this near in front...
     float grasp_max_bearing = deg_to_rad(35.0f);  // ...within this of the gripper axis
     int gripper_settle_ticks = 2;               // ticks to wait for the gripper to report after closing
+    // Linear morphology: no grip while an assembled s-bot's red touched this one's side within
+    // this many ticks (self_assemble.hpp).
+    int branch_memory_ticks = 5;
     float self_assemble_speed_fraction = 0.5f;  // perceptron outputs are scaled by this times max speed
 
     // ---- Connected coordination (seed: 20 degree tolerance) ----

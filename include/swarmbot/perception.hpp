@@ -21,6 +21,16 @@ inline ColourPercept& percept_for(Percepts& p, Colour c) {
         default: return p.blue;
     }
 }
+
+// Adds an attached red LED's bearing to Percepts::attached_bearings. Blobs come nearest first,
+// so the list is too. A touching ring subtends about 29 deg each side as seen from here, so a
+// bearing within Parameters::same_ring_separation of a kept one is the same s-bot's.
+inline void note_attached(Percepts& p, float bearing, const Parameters& params) {
+    for (std::size_t k = 0; k < p.attached_count; ++k) {
+        if (std::fabs(wrap_angle(p.attached_bearings[k] - bearing)) < params.same_ring_separation) return;
+    }
+    if (p.attached_count < Percepts::attached_capacity) p.attached_bearings[p.attached_count++] = bearing;
+}
 }  // namespace detail
 
 inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
@@ -31,6 +41,7 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
     int near_count = 0;
     int shared_count = 0;
     bool shared_left = false;
+    float held_ring_distance = 0.0f;
     const std::size_t count = s.camera.count < max_blobs ? s.camera.count : max_blobs;
     for (std::size_t i = 0; i < count; ++i) {
         const Blob& b = s.camera.blobs[i];
@@ -61,9 +72,18 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
             p.front_colour = b.colour;
             p.front_distance = b.distance;
         }
+        const bool on_held_ring = s.gripper.connected && std::fabs(bearing) <= params.held_ring_sector;
+        if (on_held_ring && b.distance < params.attached_led_range &&
+            (p.held_ring_colour == Colour::off || b.distance < held_ring_distance)) {
+            p.held_ring_colour = b.colour;
+            held_ring_distance = b.distance;
+        }
         if (b.colour == Colour::red) {
-            const bool on_held_ring = s.gripper.connected && std::fabs(bearing) <= params.held_ring_sector;
-            if (b.distance < params.attached_led_range && !on_held_ring) p.red_attached = true;
+            if (b.distance < params.attached_led_range && std::fabs(bearing) > params.held_ring_sector) p.red_beside = true;
+            if (b.distance < params.attached_led_range && !on_held_ring) {
+                p.red_attached = true;
+                detail::note_attached(p, bearing, params);
+            }
             if (s.gripper.connected && in_gripped_region) {
                 ++shared_count;
                 shared_left = bearing > 0.0f;

@@ -58,6 +58,18 @@ struct Percepts {
     // holds (Parameters::held_ring_sector): an assembled s-bot touching its ring, i.e. (in Wait
     // or Assembly Seed) one that has gripped it.
     bool red_attached = false;
+    // Where those LEDs are (turret frame), nearest first, one per ring: a second entry is a
+    // second s-bot gripping this one (a branch; linear morphology repairs it, behaviours.hpp).
+    static constexpr std::size_t attached_capacity = 4;
+    std::array<float, attached_capacity> attached_bearings{};
+    std::size_t attached_count = 0;
+    // A red LED within Parameters::attached_led_range beyond held_ring_sector of the gripper
+    // axis: an assembled s-bot touching this one's side (Self Assemble, linear morphology).
+    bool red_beside = false;
+    // While gripping: the colour of the nearest lit LED on the ring this s-bot holds (within
+    // Parameters::held_ring_sector and attached_led_range), i.e. the held s-bot's LED facing
+    // this one; off when none is lit.
+    Colour held_ring_colour = Colour::off;
     // While gripping: exactly one red LED where the held s-bot's LEDs are seen (gripped_led_*),
     // on the left of the gripper axis. Once the held s-bot has gone dark (another s-bot gripped
     // it), that is the grip signal of a second s-bot gripping it beside this one.

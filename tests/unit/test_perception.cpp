@@ -127,6 +127,34 @@ TEST_CASE("perception: a red LED on our ring is an s-bot gripping us, unless it 
     }
 }
 
+TEST_CASE("perception: attached red LEDs are listed once per touching ring, nearest first") {
+    Parameters prm;
+    SensorSnapshot s{};
+    blob(s, Colour::red, 100, 0.062f);   // one gripper's LED
+    blob(s, Colour::red, -80, 0.064f);   // another's, 180 deg round
+    blob(s, Colour::red, 120, 0.070f);   // 20 deg from the first: the same ring
+    blob(s, Colour::red, 10, 0.20f);     // too far to touch
+    const Percepts p = perceive(s, prm);
+    REQUIRE(p.attached_count == 2);
+    CHECK(p.attached_bearings[0] == Approx(deg_to_rad(100.0f)).margin(1e-3));
+    CHECK(p.attached_bearings[1] == Approx(deg_to_rad(-80.0f)).margin(1e-3));
+}
+
+TEST_CASE("perception: the held ring's colour is its nearest lit LED in front, while gripping") {
+    Parameters prm;
+    SensorSnapshot s{};
+    blob(s, Colour::green, 5, 0.066f);  // facing LED
+    blob(s, Colour::blue, 35, 0.085f);
+    CHECK(perceive(s, prm).held_ring_colour == Colour::off);  // not gripping
+    s.gripper.connected = true;
+    CHECK(perceive(s, prm).held_ring_colour == Colour::green);
+    SensorSnapshot far{};
+    far.gripper.connected = true;
+    blob(far, Colour::green, 5, 0.13f);  // beyond a touching ring's LEDs
+    blob(far, Colour::red, 80, 0.07f);   // beside, not in front
+    CHECK(perceive(far, prm).held_ring_colour == Colour::off);
+}
+
 TEST_CASE("perception: one red LED where the held s-bot is, on the left, is another s-bot gripping it beside us") {
     Parameters prm;
     SensorSnapshot s{};

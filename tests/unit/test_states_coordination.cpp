@@ -32,6 +32,15 @@ void on_hill(Percepts& p, float uphill_bearing, float deg = 30.0f) {
     p.hill_detected = true;
     p.topple_danger = true;
 }
+// A gripping s-bot's red gripper LED on this s-bot's ring, at `bearing` (another one if called again).
+void gripped_at(Percepts& p, float bearing) {
+    p.red_attached = true;
+    p.attached_bearings[p.attached_count++] = bearing;
+}
+void grip_signals_end(Percepts& p) {
+    p.red_attached = false;
+    p.attached_count = 0;
+}
 void follower_at(Percepts& p, float bearing) {
     p.neighbours_seen = true;
     p.neighbour_bearing = bearing;
@@ -357,15 +366,15 @@ TEST_CASE("Linear morphology: the seed invites all round until gripped, then goe
     h.percepts = light_ahead();
     h.step();
     CHECK(h.all_leds(Colour::red));
-    h.percepts.red_attached = true;  // a gripping s-bot's red gripper LED on its ring
+    gripped_at(h.percepts, 0.5f);  // a gripping s-bot's red gripper LED on its ring
     h.step();
     CHECK(h.all_leds(Colour::off));
-    h.percepts.red_attached = false;  // its grip signal ends: the seed stays closed
+    grip_signals_end(h.percepts);  // its grip signal ends: the seed stays closed
     h.percepts.green.seen = true;     // another s-bot still assembling: the seed waits
     h.step(40);
     CHECK(h.in<Wait<C>>());
     CHECK(h.all_leds(Colour::off));
-    CHECK(h.memory.gripped_by_another);
+    CHECK(h.memory.invitation.gripped_by_another);
 }
 
 TEST_CASE("Linear morphology: an s-bot that grips invites only at its rear, signalling at its gripper at first") {
@@ -391,9 +400,10 @@ TEST_CASE("Basic keeps the seed text's red all round in Assembly Seed and Wait, 
     h.start_in<Wait<B>>();
     h.percepts = light_ahead();
     h.percepts.gripper.connected = true;
-    h.percepts.red_attached = true;
+    gripped_at(h.percepts, 2.0f);
+    gripped_at(h.percepts, -1.0f);  // and a second: basic does not mind branches
     h.percepts.green.seen = true;
-    h.step();
+    h.step(3);
     CHECK(h.all_leds(Colour::red));
     static_assert(B::morphology == behaviours::Morphology::any);
     static_assert(C::morphology == behaviours::Morphology::linear);
@@ -428,4 +438,116 @@ TEST_CASE("Linear morphology: of two s-bots gripping the same s-bot, the one see
     CHECK(left_one.in<SelfAssemble<C>>());
     CHECK(left_one.command.gripper == GripperCommand::open);
     CHECK(right_one.in<Wait<C>>());
+}
+
+namespace {
+// LEDs within 45 deg of `bearing` green, the others blue: the held s-bot's release request.
+bool shows_release_towards(const std::array<Colour, led_count>& leds, float bearing) {
+    for (std::size_t i = 0; i < led_count; ++i) {
+        const bool towards = std::fabs(wrap_angle(led_bearing(i) - bearing)) <= pi / 4 + 1e-3f;
+        if (leds[i] != (towards ? Colour::green : Colour::blue)) return false;
+    }
+    return true;
+}
+}  // namespace
+
+TEST_CASE("Linear morphology: a seed gripped from two sides asks the anti-clockwise gripper to let go, for a while") {
+    StateHarness<C> h;
+    h.start_in<AssemblySeed<C>>();
+    h.percepts = light_ahead();
+    h.percepts.green.seen = true;
+    gripped_at(h.percepts, deg_to_rad(-60.0f));  // first grip
+    h.step();
+    CHECK(h.all_leds(Colour::off));
+    grip_signals_end(h.percepts);
+    gripped_at(h.percepts, deg_to_rad(-60.0f));
+    gripped_at(h.percepts, deg_to_rad(80.0f));  // a second, 140 deg round, anti-clockwise of it
+    h.step();
+    CHECK(shows_release_towards(h.command.leds, deg_to_rad(80.0f)));
+    grip_signals_end(h.percepts);
+    h.step(h.params.release_signal_ticks - 1);
+    CHECK(shows_release_towards(h.command.leds, deg_to_rad(80.0f)));
+    h.step();
+    CHECK(h.all_leds(Colour::off));  // request over: dark again, still gripped
+    CHECK(h.in<AssemblySeed<C>>());
+}
+
+TEST_CASE("Linear morphology: of two grips together the anti-clockwise one is released even if it came first") {
+    StateHarness<C> h;
+    h.start_in<AssemblySeed<C>>();
+    h.percepts = light_ahead();
+    gripped_at(h.percepts, deg_to_rad(100.0f));
+    h.step();
+    gripped_at(h.percepts, deg_to_rad(-30.0f));  // clockwise of the first, one tick later
+    h.step();
+    CHECK(shows_release_towards(h.command.leds, deg_to_rad(100.0f)));
+}
+
+TEST_CASE("Linear morphology: a grip long after the first is the one released, wherever it is") {
+    StateHarness<C> h;
+    h.start_in<AssemblySeed<C>>();
+    h.percepts = light_ahead();
+    gripped_at(h.percepts, deg_to_rad(100.0f));
+    h.step();
+    grip_signals_end(h.percepts);
+    h.step(h.params.grip_signal_ticks + 1);
+    gripped_at(h.percepts, deg_to_rad(-30.0f));
+    h.step();
+    CHECK(shows_release_towards(h.command.leds, deg_to_rad(-30.0f)));
+}
+
+TEST_CASE("Linear morphology: grip signals less than second_grip_separation apart are left to the grippers") {
+    StateHarness<C> h;
+    h.start_in<AssemblySeed<C>>();
+    h.percepts = light_ahead();
+    gripped_at(h.percepts, deg_to_rad(0.0f));
+    h.step();
+    gripped_at(h.percepts, deg_to_rad(80.0f));
+    h.step(3);
+    CHECK(h.all_leds(Colour::off));
+    CHECK(h.params.second_grip_separation > deg_to_rad(80.0f));
+}
+
+TEST_CASE("Linear morphology: a gripper whose held ring faces it green among blue lets go, green alone or late does not") {
+    auto gripper_in_wait = [](StateHarness<C>& h) {
+        h.start_in<Wait<C>>();
+        h.percepts = light_ahead();
+        h.percepts.gripper.connected = true;
+        h.percepts.green.seen = true;  // the request's green, or an s-bot assembling
+    };
+    SECTION("the request: facing LED green, blue LEDs round the held ring") {
+        StateHarness<C> h;
+        gripper_in_wait(h);
+        h.percepts.held_ring_colour = Colour::green;
+        see(h.percepts.blue, 0.6f, 0.09f);
+        h.step();
+        CHECK(h.in<Wait<C>>());  // one tick could be a glimpse
+        h.step();
+        CHECK(h.in<SelfAssemble<C>>());
+        CHECK(h.command.gripper == GripperCommand::open);
+    }
+    SECTION("green there without blue is an s-bot assembling beside the held one") {
+        StateHarness<C> h;
+        gripper_in_wait(h);
+        h.percepts.held_ring_colour = Colour::green;
+        h.step(5);
+        CHECK(h.in<Wait<C>>());
+    }
+    SECTION("the other gripper: its facing LED is blue") {
+        StateHarness<C> h;
+        gripper_in_wait(h);
+        h.percepts.held_ring_colour = Colour::blue;
+        see(h.percepts.blue, 0.0f, 0.07f);
+        h.step(5);
+        CHECK(h.in<Wait<C>>());
+    }
+    SECTION("long after the grip it is not a request") {
+        StateHarness<C> h;
+        gripper_in_wait(h);
+        h.step(2 * h.params.grip_signal_ticks);
+        h.percepts.held_ring_colour = Colour::green;
+        see(h.percepts.blue, 0.6f, 0.09f);
+        h.step(5);
+        CHECK(h.in<Wait<C>>());
+    }
 }

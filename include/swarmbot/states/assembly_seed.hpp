@@ -29,13 +29,13 @@ struct AssemblySeed {
     void enter(ControlContext& c, Control&) {
         entered_at = c.tick;
         c.memory.seeded = false;
-        c.memory.gripped_by_another = false;
+        c.memory.invitation = behaviours::GripInvitation{};
     }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Parameters& prm = c.params;
-        behaviours::invite_grips(c.command, X::morphology, c.percepts, c.memory.gripped_by_another);
+        behaviours::invite_grips(c.command, X::morphology, c.percepts, c.memory.invitation, prm, c.tick);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
         const float elapsed = c.seconds_since(entered_at);

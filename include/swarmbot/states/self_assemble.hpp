@@ -33,13 +33,15 @@ struct SelfAssemble {
 
     int closing_ticks = -1;  // >= 0 while waiting for the gripper to report after a close
     int failed_grips = 0;    // for tests and logs
+    int ticks_since_red_beside = 1 << 20;
     const PerceptronWeights* weights = X::assembly_weights;  // the strategy's; evolution swaps candidates in
 
     template <class Control>
     void enter(ControlContext& c, Control&) {
         closing_ticks = -1;
+        ticks_since_red_beside = 1 << 20;
         c.command.gripper = GripperCommand::open;
-        c.memory.gripped_by_another = false;
+        c.memory.invitation = behaviours::GripInvitation{};
     }
 
     template <class Control>
@@ -67,7 +69,9 @@ struct SelfAssemble {
             return;
         }
         const PerceptronOutput out = evaluate(*weights, perceptron_input(p));
-        if (out.o3 > 0.5f && grasping_requirements_met(p, prm)) {
+        ticks_since_red_beside = p.red_beside ? 0 : ticks_since_red_beside + 1;
+        const bool branch = X::morphology == behaviours::Morphology::linear && ticks_since_red_beside < prm.branch_memory_ticks;
+        if (out.o3 > 0.5f && grasping_requirements_met(p, prm) && !branch) {
             c.command.gripper = GripperCommand::close;
             behaviours::stop_tracks(c.command);
             closing_ticks = 0;

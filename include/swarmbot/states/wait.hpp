@@ -18,7 +18,10 @@ namespace swarmbot {
 // the first Parameters::grip_signal_ticks of Wait each shows red at its gripper; an s-bot that
 // sees such a red LED on the ring it holds, on its left, for two ticks running lets go and
 // assembles again (Self Assemble), now to the rear of the other. Exactly one of the two sees
-// the other on its left, so exactly one lets go.
+// the other on its left, so exactly one lets go. From further apart they cannot see each
+// other; the held s-bot sees both and lights green the LED facing the second
+// (behaviours::note_grips): an s-bot whose held ring's facing LED is green for two ticks
+// running lets go in the same way.
 template <class X>
 struct Wait {
     static constexpr const char* name = "Wait";
@@ -26,24 +29,35 @@ struct Wait {
 
     std::uint64_t entered_at = 0;
     int shared_ticks = 0;
+    int release_ticks = 0;
 
     template <class Control>
     void enter(ControlContext& c, Control&) {
         entered_at = c.tick;
         shared_ticks = 0;
+        release_ticks = 0;
+    }
+
+    // The held s-bot's release request (behaviours::note_grips): its LED facing this one green
+    // and blue LEDs on it, within a few ticks of the grip. Green alone near the held ring is an
+    // s-bot assembling beside it; blue is seen near only here and from a moving swarm-bot.
+    bool release_requested(const ControlContext& c, const Percepts& p) const {
+        const bool fresh = c.tick - entered_at < 2 * static_cast<std::uint64_t>(c.params.grip_signal_ticks);
+        return fresh && p.held_ring_colour == Colour::green && p.blue.seen && p.blue.distance < c.params.gripped_led_range;
     }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Percepts& p = c.percepts;
         const bool signal_grip = c.tick - entered_at < static_cast<std::uint64_t>(c.params.grip_signal_ticks);
-        behaviours::invite_grips(c.command, X::morphology, p, c.memory.gripped_by_another, signal_grip);
+        behaviours::invite_grips(c.command, X::morphology, p, c.memory.invitation, c.params, c.tick, signal_grip);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
         bool settled = true;
         if constexpr (X::morphology == behaviours::Morphology::linear) {
             shared_ticks = (p.gripper.connected && p.gripped_ring_shared_left) ? shared_ticks + 1 : 0;
-            if (shared_ticks >= 2) {
+            release_ticks = (p.gripper.connected && release_requested(c, p)) ? release_ticks + 1 : 0;
+            if (shared_ticks >= 2 || release_ticks >= 2) {
                 ctl.template transit<SelfAssemble<X>>();
                 return;
             }
