@@ -449,15 +449,19 @@ bool shows_release_towards(const std::array<Colour, led_count>& leds, float bear
     }
     return true;
 }
+// A seed in Assembly Seed that one s-bot has just gripped, at `first_deg`.
+void seed_gripped_at(StateHarness<C>& h, float first_deg) {
+    h.start_in<AssemblySeed<C>>();
+    h.percepts = light_ahead();
+    h.percepts.green.seen = true;
+    gripped_at(h.percepts, deg_to_rad(first_deg));
+    h.step();
+}
 }  // namespace
 
 TEST_CASE("Linear morphology: a seed gripped from two sides asks the anti-clockwise gripper to let go, for a while") {
     StateHarness<C> h;
-    h.start_in<AssemblySeed<C>>();
-    h.percepts = light_ahead();
-    h.percepts.green.seen = true;
-    gripped_at(h.percepts, deg_to_rad(-60.0f));  // first grip
-    h.step();
+    seed_gripped_at(h, -60.0f);
     CHECK(h.all_leds(Colour::off));
     grip_signals_end(h.percepts);
     gripped_at(h.percepts, deg_to_rad(-60.0f));
@@ -474,10 +478,7 @@ TEST_CASE("Linear morphology: a seed gripped from two sides asks the anti-clockw
 
 TEST_CASE("Linear morphology: of two grips together the anti-clockwise one is released even if it came first") {
     StateHarness<C> h;
-    h.start_in<AssemblySeed<C>>();
-    h.percepts = light_ahead();
-    gripped_at(h.percepts, deg_to_rad(100.0f));
-    h.step();
+    seed_gripped_at(h, 100.0f);
     gripped_at(h.percepts, deg_to_rad(-30.0f));  // clockwise of the first, one tick later
     h.step();
     CHECK(shows_release_towards(h.command.leds, deg_to_rad(100.0f)));
@@ -485,10 +486,7 @@ TEST_CASE("Linear morphology: of two grips together the anti-clockwise one is re
 
 TEST_CASE("Linear morphology: a grip long after the first is the one released, wherever it is") {
     StateHarness<C> h;
-    h.start_in<AssemblySeed<C>>();
-    h.percepts = light_ahead();
-    gripped_at(h.percepts, deg_to_rad(100.0f));
-    h.step();
+    seed_gripped_at(h, 100.0f);
     grip_signals_end(h.percepts);
     h.step(h.params.grip_signal_ticks + 1);
     gripped_at(h.percepts, deg_to_rad(-30.0f));
@@ -498,10 +496,7 @@ TEST_CASE("Linear morphology: a grip long after the first is the one released, w
 
 TEST_CASE("Linear morphology: grip signals less than second_grip_separation apart are left to the grippers") {
     StateHarness<C> h;
-    h.start_in<AssemblySeed<C>>();
-    h.percepts = light_ahead();
-    gripped_at(h.percepts, deg_to_rad(0.0f));
-    h.step();
+    seed_gripped_at(h, 0.0f);
     gripped_at(h.percepts, deg_to_rad(80.0f));
     h.step(3);
     CHECK(h.all_leds(Colour::off));
