@@ -72,18 +72,17 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
             p.front_colour = b.colour;
             p.front_distance = b.distance;
         }
-        const bool on_held_ring = s.gripper.connected && std::fabs(bearing) <= params.held_ring_sector;
-        if (on_held_ring && b.distance < params.attached_led_range &&
-            (p.held_ring_colour == Colour::off || b.distance < held_ring_distance)) {
+        // On a ring touching ours; in front (where a held ring is) or beside.
+        const bool touching = b.distance < params.attached_led_range;
+        const bool in_front = std::fabs(bearing) <= params.held_ring_sector;
+        const bool on_held_ring = s.gripper.connected && in_front;
+        if (touching && on_held_ring && (p.held_ring_colour == Colour::off || b.distance < held_ring_distance)) {
             p.held_ring_colour = b.colour;
             held_ring_distance = b.distance;
         }
         if (b.colour == Colour::red) {
-            if (b.distance < params.attached_led_range && std::fabs(bearing) > params.held_ring_sector) p.red_beside = true;
-            if (b.distance < params.attached_led_range && !on_held_ring) {
-                p.red_attached = true;
-                detail::note_attached(p, bearing, params);
-            }
+            if (touching && !in_front) p.red_beside = true;
+            if (touching && !on_held_ring) detail::note_attached(p, bearing, params);
             if (s.gripper.connected && in_gripped_region) {
                 ++shared_count;
                 shared_left = bearing > 0.0f;

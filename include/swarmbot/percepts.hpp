@@ -54,15 +54,15 @@ struct Percepts {
     // The nearest LED of any colour within Parameters::grasp_max_bearing of the gripper axis:
     // what the gripper would close on.
     Colour front_colour = Colour::off;  // off when none
-    // A red LED within Parameters::attached_led_range of this s-bot's centre, not on the ring it
-    // holds (Parameters::held_ring_sector): an assembled s-bot touching its ring, i.e. (in Wait
-    // or Assembly Seed) one that has gripped it.
-    bool red_attached = false;
-    // Where those LEDs are (turret frame), nearest first, one per ring: a second entry is a
-    // second s-bot gripping this one (a branch; linear morphology repairs it, behaviours.hpp).
+    // Red LEDs within Parameters::attached_led_range of this s-bot's centre, not on the ring it
+    // holds (Parameters::held_ring_sector): assembled s-bots touching its ring, i.e. (in Wait or
+    // Assembly Seed) ones that have gripped it. Their bearings (turret frame), nearest first, one
+    // per ring: a second entry is a second s-bot gripping this one (a branch; linear morphology
+    // repairs it, behaviours.hpp).
     static constexpr std::size_t attached_capacity = 4;
     std::array<float, attached_capacity> attached_bearings{};
     std::size_t attached_count = 0;
+    bool red_attached() const { return attached_count > 0; }
     // A red LED within Parameters::attached_led_range beyond held_ring_sector of the gripper
     // axis: an assembled s-bot touching this one's side (Self Assemble, linear morphology).
     bool red_beside = false;

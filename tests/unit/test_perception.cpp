@@ -105,25 +105,25 @@ TEST_CASE("perception: a red LED on our ring is an s-bot gripping us, unless it 
     {
         SensorSnapshot s{};
         blob(s, Colour::red, 120, 0.07f);  // beside us, touching
-        CHECK(perceive(s, prm).red_attached);
+        CHECK(perceive(s, prm).red_attached());
     }
     {
         SensorSnapshot s{};
         blob(s, Colour::red, 120, 0.12f);  // a ring further away: not touching
-        CHECK_FALSE(perceive(s, prm).red_attached);
+        CHECK_FALSE(perceive(s, prm).red_attached());
     }
     {
         SensorSnapshot s{};
         s.gripper.connected = true;
         blob(s, Colour::red, 30, 0.07f);  // the held s-bot's own LED
-        CHECK_FALSE(perceive(s, prm).red_attached);
+        CHECK_FALSE(perceive(s, prm).red_attached());
         s.gripper.connected = false;  // not gripping: the same LED is someone touching us
-        CHECK(perceive(s, prm).red_attached);
+        CHECK(perceive(s, prm).red_attached());
     }
     {
         SensorSnapshot s{};
         blob(s, Colour::green, 120, 0.07f);  // green: an s-bot still assembling, not a grip
-        CHECK_FALSE(perceive(s, prm).red_attached);
+        CHECK_FALSE(perceive(s, prm).red_attached());
     }
 }
 

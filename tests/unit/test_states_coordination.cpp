@@ -34,11 +34,9 @@ void on_hill(Percepts& p, float uphill_bearing, float deg = 30.0f) {
 }
 // A gripping s-bot's red gripper LED on this s-bot's ring, at `bearing` (another one if called again).
 void gripped_at(Percepts& p, float bearing) {
-    p.red_attached = true;
     p.attached_bearings[p.attached_count++] = bearing;
 }
 void grip_signals_end(Percepts& p) {
-    p.red_attached = false;
     p.attached_count = 0;
 }
 void follower_at(Percepts& p, float bearing) {

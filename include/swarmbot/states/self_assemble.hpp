@@ -33,13 +33,14 @@ struct SelfAssemble {
 
     int closing_ticks = -1;  // >= 0 while waiting for the gripper to report after a close
     int failed_grips = 0;    // for tests and logs
-    int ticks_since_red_beside = 1 << 20;
+    static constexpr int long_ago = 1 << 20;  // ticks_since_red_beside before any was seen
+    int ticks_since_red_beside = long_ago;
     const PerceptronWeights* weights = X::assembly_weights;  // the strategy's; evolution swaps candidates in
 
     template <class Control>
     void enter(ControlContext& c, Control&) {
         closing_ticks = -1;
-        ticks_since_red_beside = 1 << 20;
+        ticks_since_red_beside = long_ago;
         c.command.gripper = GripperCommand::open;
         c.memory.invitation = behaviours::GripInvitation{};
     }

@@ -19,9 +19,9 @@ namespace swarmbot {
 // sees such a red LED on the ring it holds, on its left, for two ticks running lets go and
 // assembles again (Self Assemble), now to the rear of the other. Exactly one of the two sees
 // the other on its left, so exactly one lets go. From further apart they cannot see each
-// other; the held s-bot sees both and lights green the LED facing the second
-// (behaviours::note_grips): an s-bot whose held ring's facing LED is green for two ticks
-// running lets go in the same way.
+// other; the held s-bot sees both and lights green the LEDs facing the second, blue the others
+// (behaviours::note_grips): an s-bot that reads that request (release_requested) for two
+// ticks running lets go in the same way.
 template <class X>
 struct Wait {
     static constexpr const char* name = "Wait";
