@@ -63,6 +63,13 @@ struct Parameters {
     int release_signal_ticks = 10;
     float gripped_led_range = 0.16f;  // m; a follower's gripped neighbour's LEDs are nearer than this...
     float gripped_led_sector = deg_to_rad(75.0f);  // ...and within this bearing of the gripper
+    // Linear morphology: a red LED in the gripped region and within this bearing of the gripper
+    // is another gripper's grip signal (wait.hpp). Two s-bots holding one ring touch each other
+    // only from about 58 deg round it, and beyond about 80 deg the held body hides the signal,
+    // which is then 20-26 deg off our gripper axis (up to about 45 deg with the grip's 20 deg
+    // tolerance); that gripper's rear invitation LEDs are 50 deg or more off the axis (measured in
+    // the mock: 50.6 deg at 0.174 m, 65 deg at 0.160 m), and counting them too hid the signal.
+    float shared_ring_sector = deg_to_rad(45.0f);
     // Danger of toppling: inclination beyond which a lone s-bot retreats. It must lie above the
     // 10 deg a lone s-bot can cross and below the mock's lone tipping angle (13.6 deg), low
     // enough that one more tick of climbing (the body's tilt grows over its footprint, about

@@ -83,7 +83,7 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
         if (b.colour == Colour::red) {
             if (touching && !in_front) p.red_beside = true;
             if (touching && !on_held_ring) detail::note_attached(p, bearing, params);
-            if (s.gripper.connected && in_gripped_region) {
+            if (s.gripper.connected && in_gripped_region && std::fabs(bearing) <= params.shared_ring_sector) {
                 ++shared_count;
                 shared_left = bearing > 0.0f;
             }

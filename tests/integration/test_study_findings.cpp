@@ -62,3 +62,18 @@ TEST_CASE("findings: on the 30 deg hill met straight on, basic and preemptive su
     CHECK(cell(StrategyId::basic, steep).success_rate >= 0.5);
     CHECK(cell(StrategyId::preemptive, steep).success_rate >= 0.5);
 }
+
+TEST_CASE("findings: on the 30 deg hill met obliquely, basic and preemptive succeed in at least half the trials") {
+    CHECK(cell(StrategyId::basic, oblique).success_rate >= 0.5);
+    CHECK(cell(StrategyId::preemptive, oblique).success_rate >= 0.5);
+}
+
+TEST_CASE("findings: on the 30 deg hill connected coordination succeeds in at least 90% of trials") {
+    CHECK(cell(StrategyId::coordination, steep).success_rate >= 0.9);
+    CHECK(cell(StrategyId::coordination, oblique).success_rate >= 0.9);
+}
+
+TEST_CASE("findings: on the oblique 30 deg hill connected coordination is clearly above basic") {
+    // "Clearly": ten points or more (test_closed_loop.cpp checks the same over 200 trials per angle).
+    CHECK(cell(StrategyId::coordination, oblique).success_rate >= cell(StrategyId::basic, oblique).success_rate + 0.1);
+}

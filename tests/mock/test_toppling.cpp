@@ -164,3 +164,34 @@ TEST_CASE("a swarm-bot lying across the crest is judged by the ground under each
     CHECK(w.robot(3).toppled);
     CHECK_FALSE(w.robot(0).toppled);
 }
+
+TEST_CASE("a line along the slope direction is slowed by the slope without being turned", "[mock][toppling][swarmbot]") {
+    // Ridge at 60 deg: the line's axis lies along the slope direction while its tracks head +x,
+    // 60 deg off it. Only the members on the slope are slowed, and only uphill (along the axis),
+    // so the line keeps its heading. (Scaling each climbing member's whole demand along its
+    // tracks, the rule before, turned this line by 21 deg on the way up. What remains, under
+    // 0.5 deg, comes from the footprint gradient's direction where a footprint straddles the foot.)
+    const WorldParams p = hill_world(30.0, 3, 60.0);
+    World w = line_of_three(p, 60.0);
+    const double heading0 = w.robot(0).heading;
+    int climbing_ticks = 0;
+    double climbed = 0.0;  // x advance while the lead is on the slope
+    double turned = 0.0;   // largest heading change
+    for (int t = 0; t < 300 && w.toppled_count() == 0; ++t) {
+        const bool on_slope = w.inclination(w.robot(0).x, w.robot(0).y) > deg_to_rad(25.0) &&
+                              w.slope_direction(w.robot(0).x, w.robot(0).y) > 0.0;  // rising side
+        const double x0 = w.robot(0).x;
+        for (std::size_t i = 0; i < 3; ++i) drive(w, i, 0.12, 0.12);
+        w.step();
+        turned = std::max(turned, std::abs(w.robot(0).heading - heading0));
+        if (on_slope) {
+            ++climbing_ticks;
+            climbed += w.robot(0).x - x0;
+        }
+    }
+    CHECK(w.toppled_count() == 0);
+    REQUIRE(climbing_ticks > 10);
+    CHECK(climbed < 0.99 * 0.012 * climbing_ticks);  // below the flat-ground 0.012 m per tick
+    CHECK(turned < deg_to_rad(1.0));
+    CHECK(w.robot(2).x > 2.0);  // crossed
+}

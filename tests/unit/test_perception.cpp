@@ -170,4 +170,12 @@ TEST_CASE("perception: one red LED where the held s-bot is, on the left, is anot
     SensorSnapshot free = s;
     free.gripper.connected = false;
     CHECK_FALSE(perceive(free, prm).gripped_ring_shared_left);
+    // That gripper's rear invitation LEDs lie further round (measured in the mock, two s-bots
+    // holding one seed 55 deg apart): they do not hide its signal.
+    SensorSnapshot beside{};
+    beside.gripper.connected = true;
+    blob(beside, Colour::red, 20, 0.09f);
+    blob(beside, Colour::red, 65, 0.159f);
+    blob(beside, Colour::red, 77, 0.125f);
+    CHECK(perceive(beside, prm).gripped_ring_shared_left);
 }

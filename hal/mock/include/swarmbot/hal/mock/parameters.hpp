@@ -61,9 +61,15 @@ struct SbotParams {
     // about 2 s).
     double max_turret_rotation_speed = 1.6;
     // deg. Uphill speed rule (modelling choice): on an uphill grade of pitch p along the direction
-    // of travel the achievable track speed is scaled by max(0, 1 - sin(p) / sin(stall_angle_deg));
+    // of travel the achievable track speed is scaled by f = max(0, 1 - sin(p) / sin(stall_angle_deg));
     // downhill and cross-slope travel are not slowed. 60 deg gives 80 % of the speed at 10 deg
-    // and 42 % at 30 deg.
+    // and 42 % at 30 deg. A lone s-bot's tracks cannot slip sideways, so its whole speed is scaled.
+    // In a swarm-bot each member's demand loses the same (1 - f) share of its uphill component
+    // only (swarmbot.hpp, fit_twist): what slows it is gravity, which acts along the slope, so a
+    // line lying along the slope direction is slowed without being turned (scaling the whole
+    // demand along the tracks put a moment on it that gravity does not: with that rule, lines of
+    // 3 that connected coordination had aligned within 20 deg with a 30 deg hill at angle 60
+    // turned a further 10-30 deg while climbing, some past the 48 deg that topples them).
     double stall_angle_deg = 60.0;
     // m, height of the centre of mass used by the quasi-static toppling rule (toppling.hpp):
     // a body topples when com_height * tan(inclination) > extent, the distance from its centre

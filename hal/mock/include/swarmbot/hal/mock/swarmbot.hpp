@@ -61,11 +61,18 @@ inline void rebuild_bodies(WorldState& w) {
 }
 
 // Track speeds a robot achieves this substep: its command saturated at max_track_speed, scaled
-// by the uphill rule (parameters.hpp, stall_angle_deg); zero when toppled or frozen.
+// by the uphill rule (parameters.hpp, stall_angle_deg); zero when toppled or frozen. A swarm-bot
+// member's demand in fit_twist uses the rule's parts instead: only its uphill component is cut.
 struct TrackDrive {
     double left = 0.0;
     double right = 0.0;
     double turret = 0.0;  // rad/s, tracks relative to turret
+    // The uphill rule's parts, for a swarm-bot member (fit_twist): the commanded (saturated)
+    // speeds before it, its factor, and the unit uphill direction of the ground (zero on flat).
+    double commanded_left = 0.0;
+    double commanded_right = 0.0;
+    double uphill = 1.0;
+    Vec2 uphill_dir{};
 };
 
 inline double saturate(double v, double limit) {
@@ -91,12 +98,17 @@ inline TrackDrive track_drive(const WorldState& w, std::size_t i) {
     d.left = saturate(c.left_track_speed, s.max_track_speed);
     d.right = saturate(c.right_track_speed, s.max_track_speed);
     d.turret = saturate(c.turret_rotation_speed, s.max_turret_rotation_speed);
+    d.commanded_left = d.left;
+    d.commanded_right = d.right;
     const double v = 0.5 * (d.left + d.right);
     if (v != 0.0 && w.terrain.hill_count() > 0) {
-        const double f = uphill_factor(w.terrain.footprint_gradient(r.position, s.support_radius),
-                                       w.track_heading(i), v, w.sin_stall);
+        const Vec2 g = w.terrain.footprint_gradient(r.position, s.support_radius);
+        const double f = uphill_factor(g, w.track_heading(i), v, w.sin_stall);
         d.left *= f;
         d.right *= f;
+        d.uphill = f;
+        const double gn = g.norm();
+        if (gn > 0.0) d.uphill_dir = g * (1.0 / gn);
     }
     return d;
 }
@@ -127,9 +139,12 @@ Twist fit_twist(const WorldState& w, std::size_t b, DriveOf&& drive_of) {
         const Vec2 u = unit(w.track_heading(i));
         const Vec2 left_normal{-u.y, u.x};
         for (int side = 0; side < 2; ++side) {
-            const double speed = side == 0 ? d.left : d.right;
+            const double speed = side == 0 ? d.commanded_left : d.commanded_right;
             const Vec2 q = w.robots[i].position + left_normal * (side == 0 ? half_b : -half_b) - c;
-            const Vec2 demand = u * speed;
+            // The uphill rule cuts the uphill component only (parameters.hpp, stall_angle_deg).
+            Vec2 demand = u * speed;
+            const double climb = demand.dot(d.uphill_dir);
+            if (climb > 0.0) demand = demand - d.uphill_dir * ((1.0 - d.uphill) * climb);
             // Rows [1, 0, -q.y] and [0, 1, q.x] of the velocity-at-q map (vx, vy, omega).
             normal(0, 0) += 1.0;
             normal(1, 1) += 1.0;
