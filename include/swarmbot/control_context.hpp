@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "swarmbot/accelerometer_noise.hpp"
 #include "swarmbot/behaviours.hpp"
 #include "swarmbot/hal.hpp"
 #include "swarmbot/parameters.hpp"
@@ -27,6 +28,8 @@ struct Memory {
     int retreat_cycles = 0;  // lead: how many retreat-and-rotate cycles it has started
     // A connected s-bot's track steering (behaviours::TrackSteering), across its states.
     behaviours::TrackSteering tracks{};
+    // The accelerometer's noise, estimated every tick (Controller::tick), for hill detection.
+    AccelerometerNoise accelerometer_noise{};
 };
 
 struct ControlContext {

@@ -69,6 +69,7 @@ public:
             return read_status.is_fault() ? read_status : HalStatus::failed(HalError::stale_data, stale_device_);
         }
         percepts_ = perceive(snapshot_, params_);
+        memory_.accelerometer_noise.observe(percepts_, params_);
         if (machine_.in_fault()) machine_.clear_fault(c);
         machine_.update(c);
         const HalStatus write_status = hal_.write(command_);

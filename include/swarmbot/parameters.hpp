@@ -81,6 +81,20 @@ struct Parameters {
     float hill_detection_inclination = deg_to_rad(6.0f);
     // ...on this many ticks running, in Responsive Phototaxis (coordination::HillMeasurement).
     int hill_confirm_ticks = 2;
+    // Hill detection stands clear of the accelerometer's noise (AccelerometerNoise): a reading
+    // counts as a hill only beyond this many estimated noise deviations too, and the estimate
+    // averages over about 1 / noise_estimate_rate ticks. With 2.5, noise up to 2.4 deg leaves
+    // the 6 deg threshold as it is. Swept in the mock (coordination, 30 deg hill at angle 60,
+    // 200 trials, accelerometer noise 5 / 2 deg; camera 10% + accelerometer 2 deg): off 63 / 177 /
+    // 166 successes, 2.0 -> 79 / - / -, 2.5 -> 96 / 179 / 168, 3.0 -> 84 / 177 / 166, 3.5 -> 82 /
+    // 177 / 166; camera 30% + accelerometer 5 deg: 2.0 -> 39, 2.5 -> 74.
+    float hill_noise_multiple = 2.5f;
+    float noise_estimate_rate = 0.02f;
+    // The lead judges the swarm-bot's orientation once the difference between its axis and the
+    // mean uphill bearing is this many standard errors of that mean clear of the tolerance, or
+    // after hill_measure_max_ticks of measuring (coordination::judge_orientation).
+    float hill_decision_margin = 2.0f;
+    int hill_measure_max_ticks = 20;
     // Obstacle: any proximity reading above this raw value (about 3 cm from the calibration curve).
     int obstacle_threshold_raw = 150;
     float path_half_width = deg_to_rad(50.0f);  // sensors within this of the motion direction look "ahead"

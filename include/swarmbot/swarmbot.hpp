@@ -2,6 +2,7 @@
 // swarmbot: the whole core (not the backends: include <swarmbot/hal/mock/...> or
 // <swarmbot/hal/socketcan/...> for those).
 
+#include "swarmbot/accelerometer_noise.hpp"
 #include "swarmbot/angles.hpp"
 #include "swarmbot/behaviours.hpp"
 #include "swarmbot/control_context.hpp"

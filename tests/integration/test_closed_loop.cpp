@@ -137,3 +137,17 @@ TEST_CASE("connected coordination's swarm-bots end linear: few branched at the e
     std::printf("closed loop: coordination 30 deg, angle 60, 200 trials: %d end branched\n", branched);
     CHECK(branched <= 12);
 }
+
+TEST_CASE("connected coordination under 5 deg of accelerometer noise: hill detection stands clear of the noise") {
+    // With the fixed 6 deg threshold flat ground read as a hill two ticks running about once in
+    // four ticks, and the swarm-bots retreated from hills that were not there: 31.5% success over
+    // these 200 trials. With the threshold raised to 2.5 estimated noise deviations
+    // (AccelerometerNoise) and the verdict waiting on an uncertain mean: 48%.
+    Scenario sc{30, 60, 3, default_time_limit_s, 0.0};
+    sc.faults.accelerometer_noise_deg = 5.0;
+    const auto records = run_trials(build_trials({StrategyId::coordination}, {sc}, 200, 1), 2);
+    const CellSummary c = summarise_cell(StrategyId::coordination, sc, records);
+    std::printf("closed loop: coordination slope=30 angle=60 accelerometer noise 5 deg trials=%zu success=%.3f\n", c.trials,
+                c.success_rate);
+    CHECK(c.success_rate >= 0.40);
+}

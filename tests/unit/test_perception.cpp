@@ -3,7 +3,9 @@
 
 #include <cmath>
 
+#include "swarmbot/accelerometer_noise.hpp"
 #include "swarmbot/perception.hpp"
+#include "swarmbot/random.hpp"
 
 using namespace swarmbot;
 
@@ -178,4 +180,53 @@ TEST_CASE("perception: one red LED where the held s-bot is, on the left, is anot
     blob(beside, Colour::red, 65, 0.159f);
     blob(beside, Colour::red, 77, 0.125f);
     CHECK(perceive(beside, prm).gripped_ring_shared_left);
+}
+
+TEST_CASE("accelerometer noise: the estimate follows the readings' scatter and raises the hill threshold") {
+    Parameters prm;
+    auto reading = [](float x_rad, float y_rad) {  // a tilt of (x, y) rad about the turret axes
+        Percepts p;
+        p.inclination = std::hypot(x_rad, y_rad);
+        p.uphill_bearing = std::atan2(y_rad, x_rad);
+        return p;
+    };
+    SECTION("no noise on flat ground: the nominal threshold") {
+        AccelerometerNoise n;
+        for (int t = 0; t < 500; ++t) n.observe(reading(0.0f, 0.0f), prm);
+        CHECK(n.sigma() == 0.0f);
+        CHECK(n.hill_threshold(prm) == prm.hill_detection_inclination);
+    }
+    SECTION("5 deg of noise per axis: estimated within 20%, threshold 2.5 deviations") {
+        AccelerometerNoise n;
+        Random rng(7);
+        const float sigma = deg_to_rad(5.0f);
+        for (int t = 0; t < 2000; ++t) n.observe(reading(sigma * rng.normal(), sigma * rng.normal()), prm);
+        CHECK(n.sigma() == Approx(sigma).epsilon(0.2));
+        CHECK(n.hill_threshold(prm) == Approx(prm.hill_noise_multiple * n.sigma()));
+        CHECK(n.hill_threshold(prm) > deg_to_rad(10.0f));
+    }
+    SECTION("2 deg of noise leaves the nominal 6 deg") {
+        AccelerometerNoise n;
+        Random rng(8);
+        const float sigma = deg_to_rad(2.0f);
+        for (int t = 0; t < 2000; ++t) n.observe(reading(sigma * rng.normal(), sigma * rng.normal()), prm);
+        CHECK(n.hill_threshold(prm) == prm.hill_detection_inclination);
+    }
+    SECTION("driving onto a 30 deg slope and turning on it is not noise") {
+        AccelerometerNoise n;
+        for (int t = 0; t < 200; ++t) n.observe(reading(0.0f, 0.0f), prm);
+        for (int t = 0; t <= 10; ++t) n.observe(reading(deg_to_rad(3.0f * static_cast<float>(t)), 0.0f), prm);
+        for (int t = 0; t < 100; ++t) {
+            const float b = 0.1f * static_cast<float>(t);  // turning at 1 rad/s
+            n.observe(reading(deg_to_rad(30.0f) * std::cos(b), deg_to_rad(30.0f) * std::sin(b)), prm);
+        }
+        CHECK(n.sigma() < deg_to_rad(2.0f));
+        CHECK(n.hill_threshold(prm) == prm.hill_detection_inclination);
+    }
+    SECTION("non-finite readings are skipped") {
+        AccelerometerNoise n;
+        n.observe(reading(std::nanf(""), 0.0f), prm);
+        CHECK_FALSE(n.has_previous);
+        CHECK(n.sigma() == 0.0f);
+    }
 }

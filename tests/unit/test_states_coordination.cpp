@@ -135,6 +135,16 @@ TEST_CASE("Responsive Phototaxis: a gentle hill counts once detected on hill_con
         CHECK(h.in<LeadResponsive>());  // the run restarted on the flat tick
         gentle(h.percepts, deg_to_rad(35.0f));  // alone 35 deg off the axis; the mean is 15 deg
         h.step();
+        // Two readings 40 deg apart leave the mean 15 +- 20 deg: too close to the 20 deg
+        // tolerance to judge (coordination::judge_orientation), so it measures on.
+        CHECK(h.in<LeadResponsive>());
+        gentle(h.percepts, deg_to_rad(15.0f));
+        int ticks = 0;
+        while (h.in<LeadResponsive>() && ticks < h.params.hill_measure_max_ticks) {
+            h.step();
+            ++ticks;
+        }
+        CHECK(ticks < h.params.hill_measure_max_ticks - 2);  // decided by precision, not the cap
         CHECK(h.in<ConnectedPhototaxis<C, LeadRole>>());
     }
     SECTION("lead: a misoriented hill is remembered as the mean of the readings") {
@@ -543,4 +553,66 @@ TEST_CASE("Linear morphology: a gripper whose held ring faces it green among blu
         h.step(5);
         CHECK(h.in<Wait<C>>());
     }
+}
+
+TEST_CASE("Lead Responsive Phototaxis: the verdict waits while the mean uphill bearing is too uncertain to judge") {
+    Parameters prm;
+    auto reading = [](coordination::HillMeasurement& m, float deg_uphill, const Parameters& q) {
+        Percepts p;
+        p.inclination = deg_to_rad(10.0f);
+        p.uphill_bearing = deg_to_rad(deg_uphill);
+        const bool confirms = m.ticks + 1 >= q.hill_confirm_ticks;
+        REQUIRE(m.observe(p, q, q.hill_detection_inclination) == confirms);
+    };
+    using coordination::Judgement;
+    SECTION("consistent readings: decided at once either way") {
+        coordination::HillMeasurement m;
+        reading(m, 10.0f, prm);
+        reading(m, 10.0f, prm);
+        CHECK(m.bearing_standard_error() == Approx(0.0f).margin(1e-3));
+        CHECK(coordination::judge_orientation(m, 0.0f, prm) == Judgement::appropriate);
+        CHECK(coordination::judge_orientation(m, deg_to_rad(40.0f), prm) == Judgement::inappropriate);
+    }
+    SECTION("scattered readings: undecided near the tolerance, decided far from it, forced at the cap") {
+        coordination::HillMeasurement m;
+        reading(m, -10.0f, prm);
+        reading(m, 30.0f, prm);  // mean 10 deg, standard error about 20 deg
+        CHECK(m.bearing_standard_error() > deg_to_rad(15.0f));
+        CHECK(coordination::judge_orientation(m, 0.0f, prm) == Judgement::undecided);
+        CHECK(coordination::judge_orientation(m, deg_to_rad(90.0f), prm) == Judgement::inappropriate);
+        Parameters capped = prm;
+        capped.hill_measure_max_ticks = 2;
+        CHECK(coordination::judge_orientation(m, 0.0f, capped) == Judgement::appropriate);
+        Parameters off = prm;
+        off.hill_decision_margin = 0.0f;
+        CHECK(coordination::judge_orientation(m, 0.0f, off) == Judgement::appropriate);
+    }
+    SECTION("a steep mean reading (danger of toppling) forces the verdict") {
+        coordination::HillMeasurement m;
+        Percepts p;
+        p.inclination = deg_to_rad(30.0f);
+        for (float b : {-10.0f, 30.0f}) {
+            p.uphill_bearing = deg_to_rad(b);
+            m.observe(p, prm, prm.hill_detection_inclination);
+        }
+        CHECK(m.mean_topple_danger(prm));
+        CHECK(coordination::judge_orientation(m, 0.0f, prm) == Judgement::appropriate);
+    }
+}
+
+TEST_CASE("Responsive Phototaxis: a reading below the noise-raised threshold is not a hill") {
+    Parameters prm;
+    coordination::HillMeasurement m;
+    Percepts p;
+    p.inclination = deg_to_rad(8.0f);
+    p.hill_detected = true;  // above the nominal 6 deg
+    const float raised = deg_to_rad(12.0f);
+    for (int t = 0; t < 5; ++t) CHECK_FALSE(m.observe(p, prm, raised));
+    CHECK(m.ticks == 0);
+    // Danger confirms at once only as far above the raised threshold as 11 deg is above 6.
+    p.inclination = deg_to_rad(15.0f);
+    CHECK_FALSE(m.observe(p, prm, raised));
+    coordination::HillMeasurement m2;
+    p.inclination = deg_to_rad(17.5f);
+    CHECK(m2.observe(p, prm, raised));
 }

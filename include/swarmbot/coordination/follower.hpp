@@ -62,7 +62,7 @@ struct FollowerResponsivePhototaxis {
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Percepts& p = c.percepts;
-        const bool hill_confirmed = hill.observe(p, c.params);
+        const bool hill_confirmed = hill.observe(p, c.params, c.memory.accelerometer_noise.hill_threshold(c.params));
         behaviours::set_leds(c.command, Colour::red);
         c.command.gripper = GripperCommand::hold;
         if (coordination::go_signalled(p, c.params)) {

@@ -3,7 +3,9 @@
 // decides whether the swarm-bot meets a hill appropriately, and instructs the followers with
 // its LEDs to advance (red), retreat (green), rotate (red and green) or go (blue).
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "swarmbot/angles.hpp"
 #include "swarmbot/behaviours.hpp"
@@ -42,21 +44,72 @@ struct HillMeasurement {
     int ticks = 0;       // consecutive ticks with a hill detected
     float sum_x = 0.0f;  // sum of their horizontal gravity, turret frame (sin(inclination) uphill)
     float sum_y = 0.0f;
+    float sum_xx = 0.0f;  // and of its squares and product, for the scatter across the mean
+    float sum_yy = 0.0f;
+    float sum_xy = 0.0f;
 
     void reset() { *this = HillMeasurement{}; }
     // Take this tick's percepts; true when the hill is confirmed.
-    bool observe(const Percepts& p, const Parameters& prm) {
-        if (!p.hill_detected) {
+    // `threshold` is the inclination that counts as a hill (AccelerometerNoise::hill_threshold);
+    // the danger of toppling confirms at once when it lies as far above it as
+    // topple_danger_inclination lies above hill_detection_inclination.
+    bool observe(const Percepts& p, const Parameters& prm, float threshold) {
+        if (!(p.inclination > threshold)) {
             reset();
             return false;
         }
         ++ticks;
-        sum_x += std::sin(p.inclination) * std::cos(p.uphill_bearing);
-        sum_y += std::sin(p.inclination) * std::sin(p.uphill_bearing);
-        return ticks >= prm.hill_confirm_ticks || p.topple_danger;
+        const float x = std::sin(p.inclination) * std::cos(p.uphill_bearing);
+        const float y = std::sin(p.inclination) * std::sin(p.uphill_bearing);
+        sum_x += x;
+        sum_y += y;
+        sum_xx += x * x;
+        sum_yy += y * y;
+        sum_xy += x * y;
+        const float danger = threshold + (prm.topple_danger_inclination - prm.hill_detection_inclination);
+        return ticks >= prm.hill_confirm_ticks || p.inclination > danger;
+    }
+    // Standard error (rad) of the mean uphill bearing: the readings' scatter across the mean
+    // direction, over the mean's length. Climbing onto a hill the readings grow along the mean,
+    // so without noise it stays near 0; with accelerometer noise it shrinks with more readings
+    // and with steeper ground. Infinite below two readings.
+    float bearing_standard_error() const {
+        if (ticks < 2) return std::numeric_limits<float>::infinity();
+        const float n = static_cast<float>(ticks);
+        const float mx = sum_x / n, my = sum_y / n;
+        const float length2 = mx * mx + my * my;
+        if (!(length2 > 0.0f)) return std::numeric_limits<float>::infinity();
+        // Sum over the readings of (v . w)^2, w the unit vector across the mean; the mean's own
+        // component across is 0, so the variance has n - 1 degrees of freedom.
+        const float across = (my * my * sum_xx - 2.0f * mx * my * sum_xy + mx * mx * sum_yy) / length2;
+        const float variance = std::max(across, 0.0f) / (n - 1.0f);
+        return std::atan(std::sqrt(variance / n) / std::sqrt(length2));
+    }
+    // The mean reading, not one of them, is in danger of toppling.
+    bool mean_topple_danger(const Parameters& prm) const {
+        const float n = static_cast<float>(ticks);
+        return ticks > 0 && std::hypot(sum_x / n, sum_y / n) > std::sin(prm.topple_danger_inclination);
     }
     float uphill_bearing() const { return std::atan2(sum_y, sum_x); }
 };
+
+// The lead's verdict on a confirmed hill. The mean uphill bearing carries a standard error
+// (HillMeasurement::bearing_standard_error): while the axis's difference from it is within
+// Parameters::hill_decision_margin standard errors of the 20 deg tolerance, either verdict may
+// be wrong, so the lead measures on (up to hill_measure_max_ticks, or until the mean reading is
+// in danger of toppling). Without noise the error stays near zero and it decides at once.
+enum class Judgement : std::uint8_t { appropriate, inappropriate, undecided };
+inline Judgement judge_orientation(const HillMeasurement& hill, float axis_bearing, const Parameters& prm) {
+    const float difference = axis_difference(axis_bearing, hill.uphill_bearing());
+    const bool appropriate = difference <= prm.orientation_tolerance;
+    const bool forced = hill.ticks >= prm.hill_measure_max_ticks || hill.mean_topple_danger(prm) ||
+                        hill.ticks < prm.hill_confirm_ticks;  // confirmed by one reading's danger
+    const float margin = prm.hill_decision_margin * hill.bearing_standard_error();
+    if (forced || std::fabs(difference - prm.orientation_tolerance) > margin) {
+        return appropriate ? Judgement::appropriate : Judgement::inappropriate;
+    }
+    return Judgement::undecided;
+}
 
 // A neighbouring s-bot signals retreat: it shows green and no red. (An s-bot still in Rotate
 // shows red and green; taking that for a retreat would restart the cycle the moment it ends.)
@@ -102,17 +155,25 @@ struct LeadResponsivePhototaxis {
             ctl.template transit<LeadAntiPhototaxis<X>>();
             return;
         }
-        if (hill.observe(p, c.params)) {
+        if (hill.observe(p, c.params, c.memory.accelerometer_noise.hill_threshold(c.params))) {
             const float uphill = hill.uphill_bearing();
             // A lone lead (no follower seen) has no axis to get wrong.
-            if (!p.neighbours_seen || coordination::orientation_appropriate(p.neighbour_bearing, uphill, c.params)) {
+            if (!p.neighbours_seen) {
                 ctl.template transit<ConnectedPhototaxis<X, LeadRole>>();
                 return;
             }
-            c.memory.hill_relative_to_light = wrap_angle(uphill - p.light_bearing);
-            c.memory.hill_remembered = true;
-            ctl.template transit<LeadAntiPhototaxis<X>>();
-            return;
+            switch (coordination::judge_orientation(hill, p.neighbour_bearing, c.params)) {
+                case coordination::Judgement::appropriate:
+                    ctl.template transit<ConnectedPhototaxis<X, LeadRole>>();
+                    return;
+                case coordination::Judgement::inappropriate:
+                    c.memory.hill_remembered = true;
+                    c.memory.hill_relative_to_light = wrap_angle(uphill - p.light_bearing);
+                    ctl.template transit<LeadAntiPhototaxis<X>>();
+                    return;
+                case coordination::Judgement::undecided:
+                    break;  // measure on, driving on
+            }
         }
         if (p.light_visible) {
             c.steer_connected(p.light_bearing, c.params.max_track_speed);
