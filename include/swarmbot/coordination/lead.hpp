@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "swarmbot/angles.hpp"
@@ -37,7 +38,8 @@ inline bool orientation_appropriate(float axis_bearing, float uphill_bearing, co
 // and just past the threshold the uphill bearing of one reading is off by about atan(2 / 6) =
 // 18 deg, as much as the 20 deg tolerance. So a hill counts once it is detected on
 // Parameters::hill_confirm_ticks ticks running (or at once when the s-bot is in danger of
-// toppling), and its orientation is the mean of the horizontal gravity of those ticks. A
+// toppling), and its orientation is the mean of the horizontal gravity of those ticks. Under
+// more noise the threshold itself rises (AccelerometerNoise::hill_threshold). A
 // connected s-bot's turret is fixed in the swarm-bot, which turns slowly, so the readings of a
 // few ticks share one frame.
 struct HillMeasurement {
@@ -101,7 +103,7 @@ struct HillMeasurement {
 enum class Judgement : std::uint8_t { appropriate, inappropriate, undecided };
 inline Judgement judge_orientation(const HillMeasurement& hill, float axis_bearing, const Parameters& prm) {
     const float difference = axis_difference(axis_bearing, hill.uphill_bearing());
-    const bool appropriate = difference <= prm.orientation_tolerance;
+    const bool appropriate = orientation_appropriate(axis_bearing, hill.uphill_bearing(), prm);
     const bool forced = hill.ticks >= prm.hill_measure_max_ticks || hill.mean_topple_danger(prm) ||
                         hill.ticks < prm.hill_confirm_ticks;  // confirmed by one reading's danger
     const float margin = prm.hill_decision_margin * hill.bearing_standard_error();
