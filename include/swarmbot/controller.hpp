@@ -26,6 +26,12 @@ constexpr std::uint64_t controller_seed(std::uint64_t trial_seed, std::uint64_t 
     return z ^ (z >> 29);
 }
 
+// Strategies whose states read Memory::accelerometer_noise say so
+// (`static constexpr bool estimates_accelerometer_noise = true`); only their controllers pay
+// for the estimate.
+template <class Strategy>
+concept EstimatesAccelerometerNoise = requires { requires Strategy::estimates_accelerometer_noise; };
+
 template <class Strategy, SBotHAL HAL>
 class Controller {
 public:
@@ -69,7 +75,7 @@ public:
             return read_status.is_fault() ? read_status : HalStatus::failed(HalError::stale_data, stale_device_);
         }
         percepts_ = perceive(snapshot_, params_);
-        memory_.accelerometer_noise.observe(percepts_, params_);
+        if constexpr (EstimatesAccelerometerNoise<Strategy>) memory_.accelerometer_noise.observe(percepts_, params_);
         if (machine_.in_fault()) machine_.clear_fault(c);
         machine_.update(c);
         const HalStatus write_status = hal_.write(command_);

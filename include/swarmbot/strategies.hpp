@@ -68,6 +68,9 @@ struct CoordinationAfterWait {
     static constexpr behaviours::Morphology morphology = behaviours::Morphology::linear;
     // Self Assemble's perceptron, evolved against rear-lit chain ends (evolve_self_assembly --targets linear).
     static constexpr const PerceptronWeights* assembly_weights = &linear_self_assembly_weights;
+    // Responsive Phototaxis's hill detection stands clear of the accelerometer's noise, which the
+    // controller estimates every tick (AccelerometerNoise); the other strategies skip that work.
+    static constexpr bool estimates_accelerometer_noise = true;
     using after_wait = hsm::transitions<LeadResponsivePhototaxis<X>, FollowerResponsivePhototaxis<X>>;
     // Wait may also hand back to Self Assemble: the linear-morphology repair (wait.hpp).
     using wait_transitions =

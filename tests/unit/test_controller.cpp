@@ -104,3 +104,26 @@ TEST_CASE("Controller: the RNG is seeded, so the same seed gives the same run") 
     CHECK(controller_seed(1, 0) != controller_seed(1, 1));
     CHECK(controller_seed(1, 0) != controller_seed(2, 0));
 }
+
+TEST_CASE("Controller: only connected coordination estimates the accelerometer's noise, every tick") {
+    static_assert(EstimatesAccelerometerNoise<strategies::Coordination>);
+    static_assert(!EstimatesAccelerometerNoise<strategies::Basic>);
+    static_assert(!EstimatesAccelerometerNoise<strategies::Preemptive>);
+    static_assert(!EstimatesAccelerometerNoise<strategies::Independent>);
+    auto run = [](auto strategy) {
+        using S = decltype(strategy);
+        ScriptHal hal;
+        hal.next.camera.light_bearing = 0.0f;
+        Controller<S, ScriptHal> c(hal, 1);
+        REQUIRE(c.start().ok());
+        for (int t = 0; t < 50; ++t) {
+            // The accelerometer rocks by 3 deg each way, tick by tick.
+            const float tilt = deg_to_rad(t % 2 == 0 ? 3.0f : -3.0f);
+            hal.next.accelerometer = Eigen::Vector3f(std::sin(tilt), 0.0f, std::cos(tilt));
+            c.tick();
+        }
+        return c.memory().accelerometer_noise.sigma();
+    };
+    CHECK(run(strategies::Coordination{}) > deg_to_rad(1.0f));
+    CHECK(run(strategies::Basic{}) == 0.0f);
+}
