@@ -29,8 +29,7 @@ struct AccelerometerNoise {
     float mean_square_step = 0.0f;  // exponential average of |reading - previous reading|^2
 
     void observe(const Percepts& p, const Parameters& prm) {
-        const float x = std::sin(p.inclination) * std::cos(p.uphill_bearing);
-        const float y = std::sin(p.inclination) * std::sin(p.uphill_bearing);
+        const auto [x, y] = horizontal_gravity(p);
         if (!std::isfinite(x) || !std::isfinite(y)) return;
         if (has_previous) {
             const float dx = x - previous_x, dy = y - previous_y;

@@ -88,4 +88,14 @@ struct Percepts {
     }
 };
 
+// The horizontal part of the gravity the accelerometer reads, turret frame: sin(inclination)
+// towards uphill (what hill measurements average, and what the noise estimate differences).
+struct HorizontalGravity {
+    float x = 0.0f;
+    float y = 0.0f;
+};
+inline HorizontalGravity horizontal_gravity(const Percepts& p) {
+    return {std::sin(p.inclination) * std::cos(p.uphill_bearing), std::sin(p.inclination) * std::sin(p.uphill_bearing)};
+}
+
 }  // namespace swarmbot

@@ -61,8 +61,7 @@ struct HillMeasurement {
             return false;
         }
         ++ticks;
-        const float x = std::sin(p.inclination) * std::cos(p.uphill_bearing);
-        const float y = std::sin(p.inclination) * std::sin(p.uphill_bearing);
+        const auto [x, y] = horizontal_gravity(p);
         sum_x += x;
         sum_y += y;
         sum_xx += x * x;

@@ -64,15 +64,14 @@ inline void rebuild_bodies(WorldState& w) {
 // by the uphill rule (parameters.hpp, stall_angle_deg); zero when toppled or frozen. A swarm-bot
 // member's demand in fit_twist uses the rule's parts instead: only its uphill component is cut.
 struct TrackDrive {
-    double left = 0.0;
-    double right = 0.0;
-    double turret = 0.0;  // rad/s, tracks relative to turret
-    // The uphill rule's parts, for a swarm-bot member (fit_twist): the commanded (saturated)
-    // speeds before it, its factor, and the unit uphill direction of the ground (zero on flat).
-    double commanded_left = 0.0;
+    double commanded_left = 0.0;   // m/s, the command saturated (before the uphill rule)
     double commanded_right = 0.0;
-    double uphill = 1.0;
-    Vec2 uphill_dir{};
+    double turret = 0.0;           // rad/s, tracks relative to turret
+    double uphill = 1.0;           // the uphill rule's factor
+    Vec2 uphill_dir{};             // unit uphill direction of the ground (zero on flat ground)
+    // Achieved track speeds: the commands scaled by the uphill rule.
+    double left() const { return commanded_left * uphill; }
+    double right() const { return commanded_right * uphill; }
 };
 
 inline double saturate(double v, double limit) {
@@ -95,18 +94,13 @@ inline TrackDrive track_drive(const WorldState& w, std::size_t i) {
     const SbotParams& s = w.params.sbot;
     const ActuatorCommands& c = w.commands[i];
     TrackDrive d;
-    d.left = saturate(c.left_track_speed, s.max_track_speed);
-    d.right = saturate(c.right_track_speed, s.max_track_speed);
+    d.commanded_left = saturate(c.left_track_speed, s.max_track_speed);
+    d.commanded_right = saturate(c.right_track_speed, s.max_track_speed);
     d.turret = saturate(c.turret_rotation_speed, s.max_turret_rotation_speed);
-    d.commanded_left = d.left;
-    d.commanded_right = d.right;
-    const double v = 0.5 * (d.left + d.right);
+    const double v = 0.5 * (d.commanded_left + d.commanded_right);
     if (v != 0.0 && w.terrain.hill_count() > 0) {
         const Vec2 g = w.terrain.footprint_gradient(r.position, s.support_radius);
-        const double f = uphill_factor(g, w.track_heading(i), v, w.sin_stall);
-        d.left *= f;
-        d.right *= f;
-        d.uphill = f;
+        d.uphill = uphill_factor(g, w.track_heading(i), v, w.sin_stall);
         const double gn = g.norm();
         if (gn > 0.0) d.uphill_dir = g * (1.0 / gn);
     }
@@ -175,10 +169,10 @@ inline void move_bodies(WorldState& w, double h) {
         if (count == 1) {
             RobotState& r = w.robots[m[0]];
             const TrackDrive d = track_drive(w, m[0]);
-            r.measured_left = static_cast<float>(d.left);
-            r.measured_right = static_cast<float>(d.right);
-            const double v = 0.5 * (d.left + d.right);
-            const double omega = (d.right - d.left) / b_sep;
+            r.measured_left = static_cast<float>(d.left());
+            r.measured_right = static_cast<float>(d.right());
+            const double v = 0.5 * (d.left() + d.right());
+            const double omega = (d.right() - d.left()) / b_sep;
             const double phi = r.heading + r.track_angle;
             // Midpoint rule along the arc.
             r.position = r.position + unit(phi + 0.5 * omega * h) * (v * h);
@@ -194,8 +188,8 @@ inline void move_bodies(WorldState& w, double h) {
         for (std::size_t k = 0; k < count; ++k) {
             RobotState& r = w.robots[m[k]];
             const TrackDrive d = track_drive(w, m[k]);
-            r.measured_left = static_cast<float>(d.left);
-            r.measured_right = static_cast<float>(d.right);
+            r.measured_left = static_cast<float>(d.left());
+            r.measured_right = static_cast<float>(d.right());
             r.position = t.centre + shift + rotate(r.position - t.centre, ca, sa);
             r.heading = wrap_angle(r.heading + a);
             r.track_angle = wrap_angle(r.track_angle + d.turret * h);
