@@ -58,12 +58,11 @@ inline float light_bearing(const WorldState& w, std::size_t i) {
 // margin far above rounding, so this never rejects a pair the exact per-LED test would accept.
 inline bool may_occlude(double ax, double ay, double a2, double bx, double by, double b2, double lim) {
     const double p = ax * bx + ay * by;
-    if (p <= 0.0) return b2 < lim;
-    if (p >= a2) {
-        const double ex = bx - ax, ey = by - ay;
-        return ex * ex + ey * ey < lim;
-    }
-    return b2 * a2 - p * p < lim * a2;
+    const double ex = bx - ax, ey = by - ay;
+    // All three cases are computed and one is selected (which applies is unpredictable).
+    const bool before = b2 < lim, after = ex * ex + ey * ey < lim, beside = b2 * a2 - p * p < lim * a2;
+    const bool at_start = p <= 0.0, at_end = p >= a2;
+    return (at_start & before) | (!at_start & at_end & after) | (!at_start & !at_end & beside);
 }
 
 // For the candidates c = index[k], k in [0, n): bearing[k] = wrap_angle_f(fast_atan2(y[c], x[c]) -
@@ -182,8 +181,8 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
     });
 
     // Every lit LED in range, grouped by owner (owner a's are [cand_begin[a], cand_begin[a + 1])):
-    // offset from the observer, squared distance, colour; cand_max2[a] is the largest squared
-    // distance among owner a's candidates.
+    // offset from the observer, squared distance, colour; cand_max2[a] bounds the squared
+    // distances of owner a's candidates (the largest of them, or with SSE2 of its LEDs in range).
     constexpr std::size_t cap = camera_neighbour_capacity * led_count;
     double cand_d2[cap], led_x[cap], led_y[cap];
     Colour cand_colour[cap];
@@ -198,8 +197,42 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
             const std::array<Vec2, led_count>& led = w.led_positions[near_slot[a]];
             // Branch-free: every LED is written at n, and n advances past the ones taken
             // (whether an LED is in range is unpredictable; a mispredicted branch costs more).
-            for (std::size_t k = 0; k < led_count; ++k) {
-                // led[k] = centre + out_dir * r, as WorldState::rebuild_grid() computes it.
+            // led[k] = centre + out_dir * r, as WorldState::rebuild_grid() computes it.
+            std::size_t k = 0;
+#if defined(__SSE2__)
+            if (!self_occlusion) {
+                // Two LEDs per vector: the same IEEE operations as the scalar loop below.
+                const __m128d origin = _mm_set_pd(o.y, o.x), limit = _mm_set1_pd(range2);
+                const unsigned lit = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(
+                                         _mm_loadl_epi64(reinterpret_cast<const __m128i*>(cmd.leds.data())),
+                                         _mm_setzero_si128()))) ^ 0xffffu;  // bit k: LED k is lit
+                __m128d maxv = _mm_setzero_pd();
+                for (; k < led_count; k += 2) {
+                    const __m128d p0 = _mm_sub_pd(_mm_loadu_pd(&led[k].x), origin);      // dx0, dy0
+                    const __m128d p1 = _mm_sub_pd(_mm_loadu_pd(&led[k + 1].x), origin);  // dx1, dy1
+                    const __m128d vx = _mm_unpacklo_pd(p0, p1), vy = _mm_unpackhi_pd(p0, p1);
+                    const __m128d d2v = _mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vy, vy));
+                    const __m128d in_range = _mm_cmpngt_pd(d2v, limit);  // !(d2 > range2)
+                    const unsigned take = static_cast<unsigned>(_mm_movemask_pd(in_range)) & (lit >> k);
+                    // max2 over the LEDs in range, lit or not (d2 >= +0, so masking the others
+                    // to +0 leaves the largest): a bound on the candidates' distances, which is
+                    // all the occlusion pass below needs of it.
+                    maxv = _mm_max_pd(maxv, _mm_and_pd(d2v, in_range));
+                    _mm_storel_pd(cand_d2 + n, d2v);
+                    _mm_storel_pd(led_x + n, vx);
+                    _mm_storel_pd(led_y + n, vy);
+                    cand_colour[n] = cmd.leds[k];
+                    n += take & 1u;
+                    _mm_storeh_pd(cand_d2 + n, d2v);
+                    _mm_storeh_pd(led_x + n, vx);
+                    _mm_storeh_pd(led_y + n, vy);
+                    cand_colour[n] = cmd.leds[k + 1];
+                    n += (take >> 1) & 1u;
+                }
+                max2 = _mm_cvtsd_f64(_mm_max_sd(maxv, _mm_unpackhi_pd(maxv, maxv)));
+            }
+#endif
+            for (; k < led_count; ++k) {
                 const double dx = led[k].x - o.x, dy = led[k].y - o.y;
                 const double dist2 = dx * dx + dy * dy;
                 bool take = cmd.leds[k] != Colour::off && !(dist2 > range2);
@@ -229,14 +262,20 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         const std::size_t cb = cand_begin[a], ce = cand_begin[a + 1];
         if (cb == ce) continue;
         const double max_dist = std::sqrt(cand_max2[a]);  // = the largest candidate distance (sqrt is monotone)
-        bool dists = false;
+        // The neighbours that may hide one of a's candidates, listed without a branch per
+        // neighbour (whether one may is unpredictable).
+        std::uint32_t occluder[camera_neighbour_capacity];
+        std::size_t occluders = 0;
         for (std::size_t b = 0; b < near_count; ++b) {
-            if (b == a || !(near_gap[b] < max_dist)) continue;
-            if (!may_occlude(near_x[a], near_y[a], near_d2[a], near_x[b], near_y[b], near_d2[b], lim)) continue;
-            if (!dists) {
-                for (std::size_t c = cb; c < ce; ++c) cand_dist[c] = std::sqrt(cand_d2[c]);
-                dists = true;
-            }
+            occluder[occluders] = static_cast<std::uint32_t>(b);
+            const bool may = (b != a) & (near_gap[b] < max_dist) &
+                             may_occlude(near_x[a], near_y[a], near_d2[a], near_x[b], near_y[b], near_d2[b], lim);
+            occluders += may ? 1 : 0;
+        }
+        if (occluders == 0) continue;
+        for (std::size_t c = cb; c < ce; ++c) cand_dist[c] = std::sqrt(cand_d2[c]);
+        for (std::size_t occ = 0; occ < occluders; ++occ) {
+            const std::size_t b = occluder[occ];
             const double qx = near_x[b], qy = near_y[b], q2 = near_d2[b];
             for (std::size_t c = cb; c < ce; ++c) {
                 const double dx = led_x[c], dy = led_y[c], len2 = cand_d2[c];
