@@ -123,9 +123,23 @@ std::pair<std::size_t, std::size_t> check_scene(World& w) {
 
 }  // namespace
 
+// Restores the camera's choice of SIMD path when a test section ends, passed or not.
+struct CameraPathGuard {
+    bool saved = camera_uses_avx2();
+    ~CameraPathGuard() { camera_uses_avx2() = saved; }
+};
+
 TEST_CASE("camera: equals a direct evaluation of its specification, bit for bit", "[mock][camera]") {
     // Dense enough that owners straddle the range, hide each other and exceed max_blobs; every
     // fourth scene with the LED owner's own body occluding too.
+    // Both SIMD paths: SSE2 (every x86-64) and, where the CPU has it, AVX2.
+    CameraPathGuard guard;
+    const bool avx2 = GENERATE(false, true);
+    if (avx2 && !guard.saved) {
+        WARN("this CPU (or build) has no AVX2: only the SSE2 path is checked");
+        return;
+    }
+    camera_uses_avx2() = avx2;
     std::size_t capped = 0, hidden = 0;
     for (std::uint64_t seed = 1; seed <= 60; ++seed) {
         World w = random_scene(30, 1.4, seed, seed % 4 == 0);

@@ -21,6 +21,12 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+// x86-64 with GCC or Clang: an AVX2 variant of the two hottest loops is compiled too (function
+// target attributes; the rest of the build stays baseline x86-64) and chosen at run time.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define SWARMBOT_MOCK_AVX2 1
+#include <immintrin.h>
+#endif
 
 #include "swarmbot/hal.hpp"
 #include "swarmbot/random.hpp"
@@ -134,6 +140,95 @@ inline void blob_geometry(const double* x, const double* y, const double* d2, co
         bearing[k] = wrap_angle_f(fast_atan2(y[c], x[c]) - heading);
         distance[k] = static_cast<float>(std::sqrt(d2[c]));
     }
+}
+
+#if defined(SWARMBOT_MOCK_AVX2)
+// blob_geometry() four lanes at a time, for CPUs with AVX2 (chosen at run time, see
+// camera_uses_avx2()): the same operations lane by lane as the SSE2 pairs above, with blends for
+// the masked selects (a blend returns one operand exactly), so the results are the same bit for
+// bit. The last n % 4 go through blob_geometry().
+__attribute__((target("avx2"))) inline void blob_geometry_avx2(const double* x, const double* y, const double* d2,
+                                                               const std::uint16_t* index, std::size_t n,
+                                                               double heading, float* bearing, float* distance) {
+    std::size_t k = 0;
+    const __m256d sign = _mm256_set1_pd(-0.0), zero = _mm256_setzero_pd();
+    const __m256d half_pi = _mm256_set1_pd(0.5 * pi_d), pi = _mm256_set1_pd(pi_d), minus_pi = _mm256_set1_pd(-pi_d);
+    const __m256d two_pi = _mm256_set1_pd(two_pi_d), four_pi = _mm256_set1_pd(2.0 * two_pi_d);
+    const __m256d minus_two_pi = _mm256_set1_pd(-two_pi_d), h = _mm256_set1_pd(heading);
+    const __m128 pi_f = _mm_set1_ps(3.14159265358979323846f), two_pi_f = _mm_set1_ps(2.0f * 3.14159265358979323846f);
+    for (; k + 4 <= n; k += 4) {
+        const std::size_t c0 = index[k], c1 = index[k + 1], c2 = index[k + 2], c3 = index[k + 3];
+        const __m256d vx = _mm256_set_pd(x[c3], x[c2], x[c1], x[c0]);
+        const __m256d vy = _mm256_set_pd(y[c3], y[c2], y[c1], y[c0]);
+        const __m256d vd = _mm256_set_pd(d2[c3], d2[c2], d2[c1], d2[c0]);
+        const __m256d ax = _mm256_andnot_pd(sign, vx), ay = _mm256_andnot_pd(sign, vy);
+        const __m256d hi = _mm256_max_pd(ax, ay), lo = _mm256_min_pd(ay, ax);
+        const __m256d a = _mm256_div_pd(lo, hi), s = _mm256_mul_pd(a, a);
+        __m256d p = _mm256_add_pd(_mm256_set1_pd(-0.0851330), _mm256_mul_pd(s, _mm256_set1_pd(0.0208351)));
+        p = _mm256_add_pd(_mm256_set1_pd(0.1801410), _mm256_mul_pd(s, p));
+        p = _mm256_add_pd(_mm256_set1_pd(-0.3302995), _mm256_mul_pd(s, p));
+        p = _mm256_add_pd(_mm256_set1_pd(0.9998660), _mm256_mul_pd(s, p));
+        __m256d r = _mm256_mul_pd(a, p);
+        r = _mm256_blendv_pd(r, _mm256_sub_pd(half_pi, r), _mm256_cmp_pd(ay, ax, _CMP_GT_OQ));
+        r = _mm256_blendv_pd(r, _mm256_sub_pd(pi, r), _mm256_cmp_pd(vx, zero, _CMP_LT_OQ));
+        r = _mm256_xor_pd(r, _mm256_and_pd(_mm256_cmp_pd(vy, zero, _CMP_LT_OQ), sign));
+        r = _mm256_andnot_pd(_mm256_cmp_pd(hi, zero, _CMP_EQ_OQ), r);  // fast_atan2(0, 0) = +0.0
+        const __m256d b = _mm256_sub_pd(r, h);
+        const __m256d in_range = _mm256_and_pd(_mm256_cmp_pd(b, minus_pi, _CMP_GE_OQ), _mm256_cmp_pd(b, pi, _CMP_LT_OQ));
+        const __m256d t = _mm256_add_pd(b, pi);
+        const __m256d near_turn = _mm256_and_pd(_mm256_cmp_pd(t, minus_two_pi, _CMP_GT_OQ), _mm256_cmp_pd(t, four_pi, _CMP_LT_OQ));
+        if (_mm256_movemask_pd(near_turn) != 15) {
+            for (std::size_t l = k; l < k + 4; ++l)
+                bearing[l] = wrap_angle_f(fast_atan2(y[index[l]], x[index[l]]) - heading);
+        } else {
+            __m256d w = _mm256_sub_pd(t, _mm256_and_pd(_mm256_cmp_pd(t, two_pi, _CMP_GE_OQ), two_pi));
+            w = _mm256_add_pd(w, _mm256_and_pd(_mm256_cmp_pd(w, zero, _CMP_LT_OQ), two_pi));
+            w = _mm256_sub_pd(w, pi);
+            w = _mm256_sub_pd(w, _mm256_and_pd(_mm256_cmp_pd(w, pi, _CMP_GE_OQ), two_pi));
+            w = _mm256_blendv_pd(w, b, in_range);
+            __m128 f = _mm256_cvtpd_ps(w);
+            f = _mm_sub_ps(f, _mm_and_ps(_mm_cmpge_ps(f, pi_f), two_pi_f));
+            _mm_storeu_ps(bearing + k, f);
+        }
+        _mm_storeu_ps(distance + k, _mm256_cvtpd_ps(_mm256_sqrt_pd(vd)));
+    }
+    blob_geometry(x, y, d2, index + k, n - k, heading, bearing + k, distance + k);
+}
+#endif
+
+// rank[l] = the number of keys[0, m) below block_keys[l], for l in [0, Block).
+template <std::size_t Block>
+inline void count_ranks(const std::int32_t* keys, std::size_t m, const std::int32_t* block_keys, std::int32_t* rank) {
+    std::int32_t count[Block] = {};  // local, so that the counts stay in vector registers
+    for (std::size_t j = 0; j < m; ++j) {
+        const std::int32_t kj = keys[j];
+        for (std::size_t l = 0; l < Block; ++l) count[l] += kj < block_keys[l] ? 1 : 0;
+    }
+    for (std::size_t l = 0; l < Block; ++l) rank[l] = count[l];
+}
+#if defined(SWARMBOT_MOCK_AVX2)
+// The same, compiled for AVX2 (eight lanes per comparison instead of four).
+template <std::size_t Block>
+__attribute__((target("avx2"))) inline void count_ranks_avx2(const std::int32_t* keys, std::size_t m,
+                                                             const std::int32_t* block_keys, std::int32_t* rank) {
+    std::int32_t count[Block] = {};  // local, so that the counts stay in vector registers
+    for (std::size_t j = 0; j < m; ++j) {
+        const std::int32_t kj = keys[j];
+        for (std::size_t l = 0; l < Block; ++l) count[l] += kj < block_keys[l] ? 1 : 0;
+    }
+    for (std::size_t l = 0; l < Block; ++l) rank[l] = count[l];
+}
+#endif
+
+// Whether the camera computes blob geometry with blob_geometry_avx2() (x86-64 CPUs with AVX2) or
+// blob_geometry(). Both give the same results; tests clear it to check the SSE2 path too.
+inline bool& camera_uses_avx2() {
+#if defined(SWARMBOT_MOCK_AVX2)
+    static bool use = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") != 0);
+#else
+    static bool use = false;
+#endif
+    return use;
 }
 
 // Cost: the observer's neighbours are gathered once; every lit LED in range becomes a candidate;
@@ -337,11 +432,13 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
             for (std::size_t v = 0; v < m; ++v) key[v] = sort_key(visible[v], v);
         for (std::size_t v = m; v < padded; ++v) key[v] = std::numeric_limits<std::int32_t>::max();
         for (std::size_t v0 = 0; v0 < padded; v0 += block) {
-            std::int32_t rank[block] = {};
-            for (std::size_t j = 0; j < m; ++j) {
-                const std::int32_t kj = key[j];
-                for (std::size_t l = 0; l < block; ++l) rank[l] += kj < key[v0 + l] ? 1 : 0;
-            }
+            std::int32_t rank[block];
+#if defined(SWARMBOT_MOCK_AVX2)
+            if (camera_uses_avx2())
+                count_ranks_avx2<block>(key, m, key + v0, rank);
+            else
+#endif
+                count_ranks<block>(key, m, key + v0, rank);
             const std::size_t lanes = m - v0 < block ? m - v0 : block;
             for (std::size_t l = 0; l < lanes; ++l)
                 if (static_cast<std::size_t>(rank[l]) < need) order[rank[l]] = visible[v0 + l];
@@ -373,7 +470,12 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         kept_c = spared;
     }
     float bearing[max_blobs], distance[max_blobs];
-    blob_geometry(led_x, led_y, cand_d2, kept_c, kept, self.heading, bearing, distance);
+#if defined(SWARMBOT_MOCK_AVX2)
+    if (camera_uses_avx2())
+        blob_geometry_avx2(led_x, led_y, cand_d2, kept_c, kept, self.heading, bearing, distance);
+    else
+#endif
+        blob_geometry(led_x, led_y, cand_d2, kept_c, kept, self.heading, bearing, distance);
     for (std::size_t k = 0; k < kept; ++k) {
         Blob& blob = out.blobs[k];
         blob.colour = cand_colour[kept_c[k]];
