@@ -43,7 +43,10 @@ struct GridEntry {
 // range than it holds: queries then walk the cells themselves (for_each_nearby()).
 struct NearbyEntries {
     static constexpr std::size_t capacity = 256;  // about 110 bodies fit within the sensor range
-    const GridEntry* entry[capacity];  // filled up to count (no initialisation needed)
+    // Filled up to count (no initialisation needed). One slot more than capacity: gather_near()
+    // writes every entry it visits at the next free slot, and once capacity are taken the rest
+    // land in the spare one.
+    const GridEntry* entry[capacity + 1];
     std::size_t count = 0;
     bool complete = false;
 };
@@ -161,21 +164,22 @@ public:
 
     // Gathers into `out` the entries within `range` of p (squared distance <= range^2, computed
     // as (q - p).norm2()), other than item `exclude`; range <= cell_size().
+    // Branch-free: whether an entry is in range is unpredictable (about half of those visited
+    // are), and a mispredicted branch costs more than the store: every visited entry is written
+    // at the next free slot (the spare one once capacity are taken) and `taken` advances past
+    // those in range. The first `capacity` taken are kept, as a test-and-append would keep them.
     void gather_near(Vec2 p, double range, std::size_t exclude, NearbyEntries& out) const {
         const double range2 = range * range;
-        std::size_t count = 0;
-        bool complete = true;
+        constexpr std::size_t capacity = NearbyEntries::capacity;
+        std::size_t taken = 0;
         for_each_near(p, [&](const GridEntry& e) {
             const double dx = e.position.x - p.x, dy = e.position.y - p.y;
-            if (e.index == exclude || !(dx * dx + dy * dy <= range2)) return;
-            if (count == NearbyEntries::capacity) {
-                complete = false;
-                return;
-            }
-            out.entry[count++] = &e;
+            const bool in_range = (e.index != exclude) & (dx * dx + dy * dy <= range2);
+            out.entry[taken < capacity ? taken : capacity] = &e;
+            taken += in_range ? 1 : 0;
         });
-        out.count = count;
-        out.complete = complete;
+        out.complete = taken <= capacity;
+        out.count = taken < capacity ? taken : capacity;
     }
 
     // Calls f(entry) for the entries of `near` when it is given and complete (a query around its
