@@ -8,8 +8,9 @@
 //   1. grippers act (gripper.hpp), bodies are re-formed if a grip was made or released;
 //   2. sim.substeps times: bodies move (swarmbot.hpp), then collisions are resolved
 //      (collisions.hpp);
-//   3. the tick counter advances and toppling is evaluated (toppling.hpp);
-//   4. the trajectory hash absorbs every robot's quantised pose.
+//   3. the trajectory hash absorbs every robot's quantised pose;
+//   4. the tick counter advances and toppling is evaluated (toppling.hpp), which changes no
+//      pose.
 // step() does not allocate, visits robots in index order, and is deterministic bit for bit.
 //
 // Frame conventions are those of swarmbot/hal.hpp: angles counter-clockwise seen from above;
@@ -89,16 +90,21 @@ public:
             w.rebuild_contact_grid();
             resolve_collisions(w);
         }
-        w.refresh_directions();
-        w.rebuild_grid();
-        ++w.tick;
-        apply_toppling(w);
-        for (const RobotState& r : w.robots) {
+        // The headings' unit vectors (WorldState::refresh_directions()) and the trajectory hash
+        // in one pass. FNV-1a is a chain of 32 dependent multiplies per robot that leaves the
+        // core mostly idle; the sine and cosine of the same loop are independent work that fills
+        // it. The hash covers poses only, which neither the grid rebuild nor toppling changes, so
+        // it is taken before them (same values, same robot order).
+        for (RobotState& r : w.robots) {
+            r.heading_dir = unit(r.heading);
             hash_.add_signed(quantise(r.position.x, hash_position_step));
             hash_.add_signed(quantise(r.position.y, hash_position_step));
             hash_.add_signed(quantise(r.heading, hash_angle_step));
             hash_.add_signed(quantise(r.track_angle, hash_angle_step));
         }
+        w.rebuild_grid();
+        ++w.tick;
+        apply_toppling(w);
     }
 
     std::uint64_t tick() const { return s_->tick; }
