@@ -10,8 +10,13 @@
 // repeated sim.collision_iterations times (Gauss-Seidel style: each push is applied at once, so
 // a later pair sees it) until no pair overlapped by more than sim.collision_tolerance, at most
 // sim.collision_iterations times. Robots of one swarm-bot never collide with each other.
+//
+// Cost: a pass after the first visits only the robots near those that moved since the previous
+// pass began (a few dozen in a swarm of thousands), with the same result as a pass over every
+// robot: see separate_pairs_after_moves().
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -21,10 +26,18 @@
 
 namespace swarmbot::mock {
 
+// Lists robot i among those the current collision pass moved (once).
+inline void note_moved(WorldState& w, std::uint32_t i) {
+    if (w.moved_mark[i] != 0) return;
+    w.moved_mark[i] = 1;
+    w.moved_now[w.moved_now_count++] = i;
+}
+
 inline void translate_body(WorldState& w, std::size_t b, Vec2 d) {
     for (std::uint32_t k = w.body_start[b]; k < w.body_start[b + 1]; ++k) {
         RobotState& r = w.robots[w.body_members[k]];
         r.position = r.position + d;
+        note_moved(w, w.body_members[k]);
     }
 }
 
@@ -55,74 +68,153 @@ inline Vec2 translate_within_walls(WorldState& w, std::size_t b, Vec2 d) {
     return d + back;
 }
 
-// One pass over robot pairs (in cell order, for cache locality). Returns the largest
-// penetration found (m).
-inline double separate_pairs(WorldState& w) {
+// The pairs of the robot at position k of the contact grid with the robots of higher index
+// around it (the 3 x 3 cells), in grid order: each pair that overlaps is pushed apart. Returns
+// the largest penetration found (m; 0 when none).
+inline double separate_entry(WorldState& w, std::size_t k) {
     const double r2 = 2.0 * w.radius();
     const double r2sq = r2 * r2;
     const double cand = w.contact_range(), cand_sq = cand * cand;  // stale-entry reject distance
     double worst = 0.0;
-    const GridEntry* entries = w.contact_grid.entries().data();
-    for (std::size_t k = 0; k < w.contact_grid.size(); ++k) {
-        const GridEntry& ei = entries[k];
-        const std::size_t i = ei.index;
-        const std::uint32_t bi = ei.body;
-        w.contact_grid.for_each_near(ei.position, [&](const GridEntry& ej) {
-            const std::size_t j = ej.index;
-            if (j <= i || ej.body == bi) return;
-            if ((ej.position - ei.position).norm2() >= cand_sq) return;
-            const std::uint32_t bj = ej.body;
-            Vec2 d = w.robots[j].position - w.robots[i].position;
-            const double dist2 = d.norm2();
-            if (dist2 >= r2sq) return;
-            const bool fi = body_fixed(w, bi), fj = body_fixed(w, bj);
-            if (fi && fj) return;
-            double dist = std::sqrt(dist2);
-            Vec2 n;
-            if (dist > 1e-12) {
-                n = d * (1.0 / dist);
-            } else {
-                n = unit(0.5 + 0.1 * static_cast<double>(j - i));  // coincident: any fixed direction
-                dist = 0.0;
-            }
-            const double pen = r2 - dist;
-            if (pen > worst) worst = pen;
-            // Each movable body takes its share; what a wall stops one body from taking, the
-            // other takes (and then the first again, if the second is stopped too).
-            double rest = pen;
-            if (!fi) rest += translate_within_walls(w, bi, n * (-pen * (fj ? 1.0 : 0.5))).dot(n);
-            if (!fj && rest > 0.0) rest -= translate_within_walls(w, bj, n * rest).dot(n);
-            if (!fi && rest > 0.0) translate_within_walls(w, bi, n * (-rest));
+    const GridEntry& ei = w.contact_grid.entries()[k];
+    const std::size_t i = ei.index;
+    const std::uint32_t bi = ei.body;
+    w.contact_grid.for_each_near(ei.position, [&](const GridEntry& ej) {
+        const std::size_t j = ej.index;
+        if (j <= i || ej.body == bi) return;
+        if ((ej.position - ei.position).norm2() >= cand_sq) return;
+        const std::uint32_t bj = ej.body;
+        Vec2 d = w.robots[j].position - w.robots[i].position;
+        const double dist2 = d.norm2();
+        if (dist2 >= r2sq) return;
+        const bool fi = body_fixed(w, bi), fj = body_fixed(w, bj);
+        if (fi && fj) return;
+        double dist = std::sqrt(dist2);
+        Vec2 n;
+        if (dist > 1e-12) {
+            n = d * (1.0 / dist);
+        } else {
+            n = unit(0.5 + 0.1 * static_cast<double>(j - i));  // coincident: any fixed direction
+            dist = 0.0;
+        }
+        const double pen = r2 - dist;
+        if (pen > worst) worst = pen;
+        // Each movable body takes its share; what a wall stops one body from taking, the
+        // other takes (and then the first again, if the second is stopped too).
+        double rest = pen;
+        if (!fi) rest += translate_within_walls(w, bi, n * (-pen * (fj ? 1.0 : 0.5))).dot(n);
+        if (!fj && rest > 0.0) rest -= translate_within_walls(w, bj, n * rest).dot(n);
+        if (!fi && rest > 0.0) translate_within_walls(w, bi, n * (-rest));
+    });
+    return worst;
+}
+
+// One pass over robot pairs (in cell order, for cache locality). Returns the largest
+// penetration found (m).
+inline double separate_pairs(WorldState& w) {
+    double worst = 0.0;
+    for (std::size_t k = 0; k < w.contact_grid.size(); ++k) worst = std::max(worst, separate_entry(w, k));
+    return worst;
+}
+
+// The same pass, for a pass after the first, visiting only the grid positions where a pair may
+// overlap. A pair of robots that neither the previous pass nor this one (so far) moved cannot:
+// both stood still through the previous pass, whose grid entries were their positions then, so
+// if they overlapped (centre distance < 2 radius, less than the candidate distance and the cell
+// size) that pass met them and pushed them apart, moving them (toppled pairs, which it leaves
+// overlapping, are left here too). A pair is met at the position of its lower-index robot, in the
+// 3 x 3 cells around it; so this pass visits, in grid order, the positions in the 3 x 3 cells
+// around every robot the previous pass moved, and around every robot this pass moves (those after
+// the current position). Every other position's pairs are left alone by a full pass too, so the
+// pushes, their order and the largest penetration are those of separate_pairs().
+inline double separate_pairs_after_moves(WorldState& w) {
+    const SpatialGrid& g = w.contact_grid;
+    std::fill(w.visit.begin(), w.visit.end(), std::uint64_t{0});
+    auto mark_around = [&](std::uint32_t robot) {
+        g.for_each_near(g.entries()[g.slot_of(robot)].position, [&](const GridEntry& e) {
+            const std::size_t slot = g.position_of(e);
+            w.visit[slot >> 6] |= std::uint64_t{1} << (slot & 63);
         });
+    };
+    for (std::size_t m = 0; m < w.moved_before_count; ++m) mark_around(w.moved_before[m]);
+    double worst = 0.0;
+    std::size_t marked = w.moved_now_count;  // robots moved by this pass whose cells are marked
+    for (std::size_t word = 0; word < w.visit.size(); ++word) {
+        while (w.visit[word] != 0) {
+            const std::uint64_t bits = w.visit[word];
+            const std::size_t bit = static_cast<std::size_t>(std::countr_zero(bits));
+            worst = std::max(worst, separate_entry(w, word * 64 + bit));
+            for (; marked < w.moved_now_count; ++marked) mark_around(w.moved_now[marked]);
+            // Positions up to this one are behind: only later ones are still to visit.
+            w.visit[word] &= ~((std::uint64_t{2} << bit) - 1);
+        }
     }
     return worst;
 }
 
+// Translate body b back inside the arena walls if it is movable and crosses one.
+inline void keep_body_inside_walls(WorldState& w, std::size_t b) {
+    if (body_fixed(w, b)) return;
+    if (w.body_size(b) == 1) {
+        // A lone robot clear of every wall: wall_shift() would return zero (it shifts only
+        // where one of these differences is positive), so skip it.
+        const double r = w.radius();
+        const double x_max = w.params.arena_length - r, y_max = w.params.arena_width - r;
+        const Vec2 p = w.robots[w.body_members[w.body_start[b]]].position;
+        if (!(r - p.x > 0.0) && !(p.x - x_max > 0.0) && !(r - p.y > 0.0) && !(p.y - y_max > 0.0)) return;
+    }
+    const Vec2 d = wall_shift(w, b);
+    if (d.x != 0.0 || d.y != 0.0) translate_body(w, b, d);
+}
+
 // Translate each movable body back inside the arena walls.
 inline void keep_inside_walls(WorldState& w) {
-    const double r = w.radius();
-    const double x_max = w.params.arena_length - r, y_max = w.params.arena_width - r;
-    for (std::size_t b = 0; b < w.body_count; ++b) {
-        if (body_fixed(w, b)) continue;
-        if (w.body_size(b) == 1) {
-            // A lone robot clear of every wall: wall_shift() would return zero (it shifts only
-            // where one of these differences is positive), so skip it.
-            const Vec2 p = w.robots[w.body_members[w.body_start[b]]].position;
-            if (!(r - p.x > 0.0) && !(p.x - x_max > 0.0) && !(r - p.y > 0.0) && !(p.y - y_max > 0.0)) continue;
-        }
-        const Vec2 d = wall_shift(w, b);
-        if (d.x != 0.0 || d.y != 0.0) translate_body(w, b, d);
-    }
+    for (std::size_t b = 0; b < w.body_count; ++b) keep_body_inside_walls(w, b);
+}
+
+// The same after a pass after the first, for the bodies of the robots this pass or the previous
+// one moved: any other body stood still since the previous pass found it inside the walls (a
+// body that pass translated back is among those it moved, and is checked again: rounding may
+// leave it a hair outside). Each body's translation depends on its own members only, so the
+// order does not matter.
+inline void keep_moved_inside_walls(WorldState& w) {
+    auto check = [&w](std::uint32_t robot) {
+        const std::uint32_t b = w.body_of[robot];
+        if (w.body_mark[b] != 0) return;
+        w.body_mark[b] = 1;
+        keep_body_inside_walls(w, b);
+    };
+    for (std::size_t m = 0; m < w.moved_before_count; ++m) check(w.moved_before[m]);
+    for (std::size_t m = 0; m < w.moved_now_count; ++m) check(w.moved_now[m]);  // grows as bodies move
+    for (std::size_t m = 0; m < w.moved_before_count; ++m) w.body_mark[w.body_of[w.moved_before[m]]] = 0;
+    for (std::size_t m = 0; m < w.moved_now_count; ++m) w.body_mark[w.body_of[w.moved_now[m]]] = 0;
+}
+
+// Forgets the robots the current pass moved after making them those of the previous pass.
+inline void start_collision_pass(WorldState& w) {
+    for (std::size_t m = 0; m < w.moved_now_count; ++m) w.moved_mark[w.moved_now[m]] = 0;
+    w.moved_now.swap(w.moved_before);
+    w.moved_before_count = w.moved_now_count;
+    w.moved_now_count = 0;
 }
 
 // Needs a current contact_grid.
 inline void resolve_collisions(WorldState& w) {
+    start_collision_pass(w);  // the first pass: every robot may have moved (move_bodies)
     for (int it = 0; it < w.params.sim.collision_iterations; ++it) {
-        // In a pile-up robots can be pushed further than the candidate margin over several
-        // passes: refresh the grid entries before every pass after the first.
-        if (it > 0) w.rebuild_contact_grid();
-        const double worst = separate_pairs(w);
-        keep_inside_walls(w);
+        double worst = 0.0;
+        if (it == 0) {
+            worst = separate_pairs(w);
+            keep_inside_walls(w);
+        } else {
+            start_collision_pass(w);
+            // In a pile-up robots can be pushed further than the candidate margin over several
+            // passes: refresh the grid entries before every pass after the first (those of the
+            // robots the previous pass moved: the others are unchanged).
+            w.refresh_contact_grid(w.moved_before.data(), w.moved_before_count);
+            worst = separate_pairs_after_moves(w);
+            keep_moved_inside_walls(w);
+        }
         if (worst <= w.params.sim.collision_tolerance) break;
     }
 }

@@ -152,6 +152,19 @@ public:
         std::fill(start_.begin() + static_cast<std::ptrdiff_t>(next_cell), start_.end(), static_cast<std::uint32_t>(n));
     }
 
+    // What rebuild(n, entry) does when only the `count` items listed in `items` changed since the
+    // last rebuild and none of them changed cell: it keeps the order and refreshes every entry,
+    // the others' to what they were. Returns false, changing nothing, when one did change cell
+    // (or the grid was not built for n items): then call rebuild().
+    template <class EntryOf>
+    bool refresh(std::size_t n, const std::uint32_t* items, std::size_t count, EntryOf&& entry) {
+        if (!built_ || n != count_) return false;
+        for (std::size_t m = 0; m < count; ++m)
+            if (cell_index(entry(items[m]).position) != cell_of_[items[m]]) return false;
+        for (std::size_t m = 0; m < count; ++m) items_[slot_[items[m]]] = entry(items[m]);
+        return true;
+    }
+
     // Calls f(entry) for every item in the 3 x 3 cells around p: a superset of the items within
     // cell_size() of p. Entries are as of the last rebuild. Order: rows upwards, cells left to
     // right, each cell's items in index order.
@@ -220,6 +233,8 @@ public:
         }
     }
 
+    // Position in entries() of item i's entry.
+    std::size_t slot_of(std::size_t i) const { return slot_[i]; }
     // Position in entries() of an entry passed to a for_each_near callback.
     std::size_t position_of(const GridEntry& e) const { return static_cast<std::size_t>(&e - items_.data()); }
     // All entries in cell order (each cell's items in index order).

@@ -304,6 +304,11 @@ inline WorldResult World::create(const WorldParams& params) {
     w.body_start.assign(n + 1, 0);
     w.body_members.assign(n, 0);
     w.scratch.assign(n + 1, 0);
+    w.moved_now.assign(n, 0);
+    w.moved_before.assign(n, 0);
+    w.moved_mark.assign(n, 0);
+    w.body_mark.assign(n, 0);
+    w.visit.assign((n + 63) / 64, 0);
     for (RobotState& r : w.robots) r.aperture = sb.aperture_open;
 
     // Placement on a lattice of pitch 2 radius + clearance.

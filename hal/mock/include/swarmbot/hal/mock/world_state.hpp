@@ -62,6 +62,13 @@ struct WorldState {
     // LED positions (world frame) of grid entry k (grid order), refreshed by rebuild_grid().
     std::vector<std::array<Vec2, led_count>> led_positions;
     bool grid_dirty = true;  // robots were moved outside step() (test hooks)
+    // Scratch of the collision passes (collisions.hpp): the robots the current pass and the
+    // previous one moved (each listed once; moved_mark flags those of the current pass), a flag
+    // per body, and one bit per contact-grid position to visit. Sized by World::create.
+    std::vector<std::uint32_t> moved_now, moved_before;
+    std::size_t moved_now_count = 0, moved_before_count = 0;
+    std::vector<std::uint8_t> moved_mark, body_mark;
+    std::vector<std::uint64_t> visit;
     std::uint64_t tick = 0;
     Random rng{};  // world events (placement, gripper failures)
 
@@ -120,10 +127,16 @@ struct WorldState {
     static constexpr double contact_margin = 0.03;  // m
     double contact_range() const { return 2.0 * params.sbot.radius + contact_margin; }
 
+    GridEntry contact_entry(std::size_t i) const {
+        return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
+    }
     void rebuild_contact_grid() {
-        contact_grid.rebuild(robots.size(), [this](std::size_t i) {
-            return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
-        });
+        contact_grid.rebuild(robots.size(), [this](std::size_t i) { return contact_entry(i); });
+    }
+    // The same when only the `count` robots listed in `moved` have moved since the last rebuild.
+    void refresh_contact_grid(const std::uint32_t* moved, std::size_t count) {
+        auto entry = [this](std::size_t i) { return contact_entry(i); };
+        if (!contact_grid.refresh(robots.size(), moved, count, entry)) contact_grid.rebuild(robots.size(), entry);
     }
 
     void rebuild_grid() {
