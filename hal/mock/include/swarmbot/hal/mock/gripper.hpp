@@ -39,14 +39,13 @@ inline bool ring_between_jaws(const WorldState& w, std::size_t i, std::size_t j)
 
 // The robot whose ring is between robot i's jaws (nearest; lowest index on ties), or -1.
 // Needs a current grid. `near`, when given, holds the entries within
-// WorldState::sensor_range() of robot i (its inner list, when it covers the jaws' reach, is
-// walked instead of the whole list).
+// WorldState::sensor_range() of robot i.
 inline std::int32_t robot_in_jaws(const WorldState& w, std::size_t i, const NearbyEntries* near = nullptr) {
     std::int32_t best = -1;
     double best_d2 = 0.0;
     const Vec2 p = w.robots[i].position;
     const double reach = 2.0 * w.radius() + w.params.sbot.gripper_reach;
-    w.grid.for_each_nearby_within(near, p, reach, [&](const GridEntry& e) {
+    w.grid.for_each_nearby(near, p, [&](const GridEntry& e) {
         if ((e.position - p).norm2() > reach * reach) return;  // cheap reject (entries are current)
         const std::size_t j = e.index;
         if (!ring_between_jaws(w, i, j)) return;

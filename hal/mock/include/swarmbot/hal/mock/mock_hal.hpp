@@ -69,7 +69,7 @@ public:
         const RobotState& r = w.robots[index_];
         // The neighbours, gathered once for the three sensors that look at them.
         NearbyEntries near;
-        w.grid.gather_near(r.position, w.sensor_range(), w.inner_sensor_range(), index_, near);
+        w.grid.gather_near(r.position, w.sensor_range(), index_, near);
         snapshot.proximity = proximity_readings(w, index_, noise_, &near);
         camera_reading(w, index_, snapshot.camera, noise_, &near);
         snapshot.accelerometer = accelerometer_reading(w, index_, noise_);

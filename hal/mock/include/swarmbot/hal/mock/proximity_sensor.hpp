@@ -49,8 +49,7 @@ inline double cone_distance_to_wall(Vec2 u, double ch, double sh, Vec2 n, double
 }
 
 // Distance (m) each sensor of robot i sees, proximity_range when nothing is in range. `near`,
-// when given, holds the entries within WorldState::sensor_range() of robot i (its inner list,
-// when it covers this sensor's reach, is walked instead of the whole list).
+// when given, holds the entries within WorldState::sensor_range() of robot i.
 inline std::array<float, proximity_sensor_count> proximity_distances(const WorldState& w, std::size_t i,
                                                                      const NearbyEntries* near = nullptr) {
     const double none = static_cast<double>(proximity_range);
@@ -89,7 +88,7 @@ inline std::array<float, proximity_sensor_count> proximity_distances(const World
     // dir[k] . (q - p) >= D cos(h + asin(r / D)) = cos h sqrt(D^2 - r^2) - sin h r. Sensors
     // failing that (with a margin far above rounding) would return `none`; they are not asked.
     const double reach = 2.0 * r + none;
-    w.grid.for_each_nearby_within(near, self.position, reach, [&](const GridEntry& e) {
+    w.grid.for_each_nearby(near, self.position, [&](const GridEntry& e) {
         if (e.index == i) return;
         const Vec2 q = e.position;
         const Vec2 v0 = q - self.position;

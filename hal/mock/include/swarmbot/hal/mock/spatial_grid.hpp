@@ -41,18 +41,13 @@ struct GridEntry {
 // around the same point (one robot's sensors in MockHAL::read) each walk this short list instead
 // of the 3 x 3 cells. In grid order, like for_each_near(). Not complete when more entries were in
 // range than it holds: queries then walk the cells themselves (for_each_nearby()).
-// Those also within a smaller inner range are listed again, in the same order, for the queries
-// that look close by (proximity, gripper: about a third of the entries in a camera's range).
 struct NearbyEntries {
     static constexpr std::size_t capacity = 256;  // about 110 bodies fit within the sensor range
-    // Filled up to count and inner_count (no initialisation needed). One slot more than
-    // capacity: gather_near() writes every entry it visits at the next free slot, and once
-    // capacity are taken the rest land in the spare one.
+    // Filled up to count (no initialisation needed). One slot more than capacity: gather_near()
+    // writes every entry it visits at the next free slot, and once capacity are taken the rest
+    // land in the spare one.
     const GridEntry* entry[capacity + 1];
-    const GridEntry* inner[capacity + 1];
     std::size_t count = 0;
-    std::size_t inner_count = 0;
-    double inner_range = 0.0;
     bool complete = false;
 };
 
@@ -181,32 +176,23 @@ public:
     }
 
     // Gathers into `out` the entries within `range` of p (squared distance <= range^2, computed
-    // as (q - p).norm2()), other than item `exclude`, and among them those within
-    // inner_range <= range; range <= cell_size().
+    // as (q - p).norm2()), other than item `exclude`; range <= cell_size().
     // Branch-free: whether an entry is in range is unpredictable (about half of those visited
     // are), and a mispredicted branch costs more than the store: every visited entry is written
-    // at the next free slot of each list (the spare one once capacity are taken) and the counts
-    // advance past those in range. The first `capacity` taken are kept, as a test-and-append
-    // would keep them.
-    void gather_near(Vec2 p, double range, double inner_range, std::size_t exclude, NearbyEntries& out) const {
-        const double range2 = range * range, inner2 = inner_range * inner_range;
+    // at the next free slot (the spare one once capacity are taken) and `taken` advances past
+    // those in range. The first `capacity` taken are kept, as a test-and-append would keep them.
+    void gather_near(Vec2 p, double range, std::size_t exclude, NearbyEntries& out) const {
+        const double range2 = range * range;
         constexpr std::size_t capacity = NearbyEntries::capacity;
-        std::size_t taken = 0, inner_taken = 0;
+        std::size_t taken = 0;
         for_each_near(p, [&](const GridEntry& e) {
             const double dx = e.position.x - p.x, dy = e.position.y - p.y;
-            const double d2 = dx * dx + dy * dy;
-            const bool other = e.index != exclude;
-            const bool in_range = other & (d2 <= range2);
-            const bool in_inner = other & (d2 <= inner2);
+            const bool in_range = (e.index != exclude) & (dx * dx + dy * dy <= range2);
             out.entry[taken < capacity ? taken : capacity] = &e;
-            out.inner[inner_taken < capacity ? inner_taken : capacity] = &e;
             taken += in_range ? 1 : 0;
-            inner_taken += in_inner ? 1 : 0;
         });
         out.complete = taken <= capacity;
         out.count = taken < capacity ? taken : capacity;
-        out.inner_count = inner_taken < capacity ? inner_taken : capacity;
-        out.inner_range = inner_range;
     }
 
     // Calls f(entry) for the entries of `near` when it is given and complete (a query around its
@@ -218,18 +204,6 @@ public:
             for (std::size_t k = 0; k < near->count; ++k) f(*near->entry[k]);
         } else {
             for_each_near(p, f);
-        }
-    }
-
-    // As for_each_nearby(), for a query that needs only the entries within `reach` of p: when
-    // reach <= near->inner_range, only the inner list is walked (a superset of them, in grid
-    // order).
-    template <class F>
-    void for_each_nearby_within(const NearbyEntries* near, Vec2 p, double reach, F&& f) const {
-        if (near != nullptr && near->complete && reach <= near->inner_range) {
-            for (std::size_t k = 0; k < near->inner_count; ++k) f(*near->inner[k]);
-        } else {
-            for_each_nearby(near, p, f);
         }
     }
 

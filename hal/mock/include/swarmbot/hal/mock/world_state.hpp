@@ -113,14 +113,6 @@ struct WorldState {
         const double m = cam > prox ? cam : prox;
         return m > jaws ? m : jaws;
     }
-    // The part of it the sensors that look close by need (proximity, gripper's optical barrier),
-    // computed as they compute their ranges.
-    double inner_sensor_range() const {
-        const double r = params.sbot.radius;
-        const double prox = 2.0 * r + static_cast<double>(proximity_range);
-        const double jaws = 2.0 * r + params.sbot.gripper_reach;
-        return prox > jaws ? prox : jaws;
-    }
 
     // Grid entries for the collision passes keep positions from the start of a pass; pushes
     // within one pass move robots by millimetres, so this margin over 2 radius is ample.
