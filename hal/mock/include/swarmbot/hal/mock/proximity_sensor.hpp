@@ -9,6 +9,7 @@
 // in 0..8191; a zero reading stays zero (nothing reflects).
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -113,8 +114,17 @@ inline std::array<std::uint16_t, proximity_sensor_count> proximity_readings(cons
                                                                             const NearbyEntries* near = nullptr) {
     const auto dist = proximity_distances(w, i, near);
     const double sigma = w.params.faults.proximity_noise;
+    // A sensor with nothing within proximity_range reads 0 (proximity_raw_from_distance's first
+    // test), and draws no noise: only the others, usually a few, are converted. They are found
+    // branch-free first (which sensors see something is unpredictable) and taken in sensor order,
+    // so the noise draws come in the same order.
+    static_assert(proximity_sensor_count <= 32, "one bit per sensor in a 32-bit mask");
+    std::uint32_t seen = 0;
+    for (std::size_t k = 0; k < proximity_sensor_count; ++k)
+        seen |= static_cast<std::uint32_t>(dist[k] < proximity_range) << k;
     std::array<std::uint16_t, proximity_sensor_count> raw{};
-    for (std::size_t k = 0; k < proximity_sensor_count; ++k) {
+    for (; seen != 0; seen &= seen - 1) {
+        const auto k = static_cast<std::size_t>(std::countr_zero(seen));
         std::uint16_t v = proximity_raw_from_distance(dist[k]);
         if (sigma > 0.0 && v > 0) {
             double noisy = std::round(static_cast<double>(v) * (1.0 + sigma * static_cast<double>(noise.normal())));
