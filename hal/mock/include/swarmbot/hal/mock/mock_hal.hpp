@@ -79,6 +79,7 @@ public:
         snapshot.right_track_speed = r.measured_right;
         snapshot.age.fill(0.0f);
         if (resolution_ == Resolution::boards) resolution::quantise_sensors(snapshot);
+        w.absorb_poses_through(index_);  // the trajectory hash, a robot at a time (world_state.hpp)
         return remember(HalStatus::good());
     }
 

@@ -8,7 +8,8 @@
 //   1. grippers act (gripper.hpp), bodies are re-formed if a grip was made or released;
 //   2. sim.substeps times: bodies move (swarmbot.hpp), then collisions are resolved
 //      (collisions.hpp);
-//   3. the trajectory hash absorbs every robot's quantised pose;
+//   3. every robot's quantised pose is kept for the trajectory hash (absorbed in robot order
+//      by the next MockHAL reads, the next step or trajectory_hash(): see world_state.hpp);
 //   4. the tick counter advances and toppling is evaluated (toppling.hpp), which changes no
 //      pose.
 // step() does not allocate, visits robots in index order, and is deterministic bit for bit.
@@ -90,18 +91,18 @@ public:
             w.rebuild_contact_grid();
             resolve_collisions(w);
         }
-        // The headings' unit vectors (WorldState::refresh_directions()) and the trajectory hash
-        // in one pass. FNV-1a is a chain of 32 dependent multiplies per robot that leaves the
-        // core mostly idle; the sine and cosine of the same loop are independent work that fills
-        // it. The hash covers poses only, which neither the grid rebuild nor toppling changes, so
-        // it is taken before them (same values, same robot order).
-        for (RobotState& r : w.robots) {
+        // The headings' unit vectors (WorldState::refresh_directions()) and every robot's
+        // quantised pose for the trajectory hash, which absorbs them later, in robot order
+        // (WorldState::absorb_poses_through()). Poses are not changed by the grid rebuild or
+        // toppling, so they are taken before them.
+        w.absorb_poses_through(w.size());  // what the previous step left, before this step's
+        for (std::size_t i = 0; i < w.size(); ++i) {
+            RobotState& r = w.robots[i];
             r.heading_dir = unit(r.heading);
-            hash_.add_signed(quantise(r.position.x, hash_position_step));
-            hash_.add_signed(quantise(r.position.y, hash_position_step));
-            hash_.add_signed(quantise(r.heading, hash_angle_step));
-            hash_.add_signed(quantise(r.track_angle, hash_angle_step));
+            w.pending_pose[i] = {quantise(r.position.x, hash_position_step), quantise(r.position.y, hash_position_step),
+                                 quantise(r.heading, hash_angle_step), quantise(r.track_angle, hash_angle_step)};
         }
+        w.pending_from = 0;
         w.rebuild_grid();
         ++w.tick;
         apply_toppling(w);
@@ -109,7 +110,10 @@ public:
 
     std::uint64_t tick() const { return s_->tick; }
     double time() const { return static_cast<double>(s_->tick) * control_period; }
-    std::uint64_t trajectory_hash() const { return hash_.value(); }
+    std::uint64_t trajectory_hash() const {
+        s_->absorb_poses_through(s_->size());
+        return s_->hash.value();
+    }
 
     RobotView robot(std::size_t i) const {
         const WorldState& w = *s_;
@@ -259,7 +263,6 @@ private:
 
     std::unique_ptr<WorldState> s_;  // on the heap: MockHALs keep a stable pointer across moves
     std::vector<MockHAL> hals_;
-    Fnv1a hash_{};
 };
 
 // Either a World or the reason it could not be made.
@@ -304,6 +307,8 @@ inline WorldResult World::create(const WorldParams& params) {
     w.body_start.assign(n + 1, 0);
     w.body_members.assign(n, 0);
     w.scratch.assign(n + 1, 0);
+    w.pending_pose.assign(n, {});
+    w.pending_from = n;
     w.moved_now.assign(n, 0);
     w.moved_before.assign(n, 0);
     w.moved_mark.assign(n, 0);

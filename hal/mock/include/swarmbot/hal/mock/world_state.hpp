@@ -19,6 +19,7 @@
 #include "swarmbot/hal/mock/parameters.hpp"
 #include "swarmbot/hal/mock/spatial_grid.hpp"
 #include "swarmbot/hal/mock/terrain.hpp"
+#include "swarmbot/hal/mock/trajectory_hash.hpp"
 
 namespace swarmbot::mock {
 
@@ -71,6 +72,21 @@ struct WorldState {
     std::vector<std::uint64_t> visit;
     std::uint64_t tick = 0;
     Random rng{};  // world events (placement, gripper failures)
+    // The trajectory hash (World::trajectory_hash()) and the quantised poses (x, y, heading,
+    // track angle) of the last step that it has not absorbed yet: robots [pending_from, size()).
+    // FNV-1a is a serial chain of 32 multiplies per robot; absorbed all at once at the end of a
+    // step it is most of the loop's time, absorbed robot by robot as each robot is read
+    // (MockHAL::read) it overlaps the sensors' work. Always absorbed in robot order, so the value
+    // does not depend on when or in which order robots read.
+    Fnv1a hash{};
+    std::vector<std::array<std::int64_t, 4>> pending_pose;
+    std::size_t pending_from = 0;
+    // Absorbs the pending poses of robots up to and including `last` (all with size()).
+    void absorb_poses_through(std::size_t last) {
+        const std::size_t end = last < pending_pose.size() ? last + 1 : pending_pose.size();
+        for (; pending_from < end; ++pending_from)
+            for (std::int64_t v : pending_pose[pending_from]) hash.add_signed(v);
+    }
 
     // Unit vectors of the sensor and LED bearings in the turret frame (precomputed).
     std::array<Vec2, proximity_sensor_count> proximity_dirs{};
