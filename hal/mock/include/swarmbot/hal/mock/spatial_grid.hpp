@@ -43,7 +43,10 @@ struct GridEntry {
 // range than it holds: queries then walk the cells themselves (for_each_nearby()).
 struct NearbyEntries {
     static constexpr std::size_t capacity = 256;  // about 110 bodies fit within the sensor range
-    const GridEntry* entry[capacity];  // filled up to count (no initialisation needed)
+    // Filled up to count (no initialisation needed). One slot more than capacity: gather_near()
+    // writes every entry it visits at the next free slot, and once capacity are taken the rest
+    // land in the spare one.
+    const GridEntry* entry[capacity + 1];
     std::size_t count = 0;
     bool complete = false;
 };
@@ -144,6 +147,19 @@ public:
         std::fill(start_.begin() + static_cast<std::ptrdiff_t>(next_cell), start_.end(), static_cast<std::uint32_t>(n));
     }
 
+    // What rebuild(n, entry) does when only the `count` items listed in `items` changed since the
+    // last rebuild and none of them changed cell: it keeps the order and refreshes every entry,
+    // the others' to what they were. Returns false, changing nothing, when one did change cell
+    // (or the grid was not built for n items): then call rebuild().
+    template <class EntryOf>
+    bool refresh(std::size_t n, const std::uint32_t* items, std::size_t count, EntryOf&& entry) {
+        if (!built_ || n != count_) return false;
+        for (std::size_t m = 0; m < count; ++m)
+            if (cell_index(entry(items[m]).position) != cell_of_[items[m]]) return false;
+        for (std::size_t m = 0; m < count; ++m) items_[slot_[items[m]]] = entry(items[m]);
+        return true;
+    }
+
     // Calls f(entry) for every item in the 3 x 3 cells around p: a superset of the items within
     // cell_size() of p. Entries are as of the last rebuild. Order: rows upwards, cells left to
     // right, each cell's items in index order.
@@ -161,21 +177,22 @@ public:
 
     // Gathers into `out` the entries within `range` of p (squared distance <= range^2, computed
     // as (q - p).norm2()), other than item `exclude`; range <= cell_size().
+    // Branch-free: whether an entry is in range is unpredictable (about half of those visited
+    // are), and a mispredicted branch costs more than the store: every visited entry is written
+    // at the next free slot (the spare one once capacity are taken) and `taken` advances past
+    // those in range. The first `capacity` taken are kept, as a test-and-append would keep them.
     void gather_near(Vec2 p, double range, std::size_t exclude, NearbyEntries& out) const {
         const double range2 = range * range;
-        std::size_t count = 0;
-        bool complete = true;
+        constexpr std::size_t capacity = NearbyEntries::capacity;
+        std::size_t taken = 0;
         for_each_near(p, [&](const GridEntry& e) {
             const double dx = e.position.x - p.x, dy = e.position.y - p.y;
-            if (e.index == exclude || !(dx * dx + dy * dy <= range2)) return;
-            if (count == NearbyEntries::capacity) {
-                complete = false;
-                return;
-            }
-            out.entry[count++] = &e;
+            const bool in_range = (e.index != exclude) & (dx * dx + dy * dy <= range2);
+            out.entry[taken < capacity ? taken : capacity] = &e;
+            taken += in_range ? 1 : 0;
         });
-        out.count = count;
-        out.complete = complete;
+        out.complete = taken <= capacity;
+        out.count = taken < capacity ? taken : capacity;
     }
 
     // Calls f(entry) for the entries of `near` when it is given and complete (a query around its
@@ -190,6 +207,8 @@ public:
         }
     }
 
+    // Position in entries() of item i's entry.
+    std::size_t slot_of(std::size_t i) const { return slot_[i]; }
     // Position in entries() of an entry passed to a for_each_near callback.
     std::size_t position_of(const GridEntry& e) const { return static_cast<std::size_t>(&e - items_.data()); }
     // All entries in cell order (each cell's items in index order).

@@ -19,6 +19,7 @@
 #include "swarmbot/hal/mock/parameters.hpp"
 #include "swarmbot/hal/mock/spatial_grid.hpp"
 #include "swarmbot/hal/mock/terrain.hpp"
+#include "swarmbot/hal/mock/trajectory_hash.hpp"
 
 namespace swarmbot::mock {
 
@@ -62,8 +63,30 @@ struct WorldState {
     // LED positions (world frame) of grid entry k (grid order), refreshed by rebuild_grid().
     std::vector<std::array<Vec2, led_count>> led_positions;
     bool grid_dirty = true;  // robots were moved outside step() (test hooks)
+    // Scratch of the collision passes (collisions.hpp): the robots the current pass and the
+    // previous one moved (each listed once; moved_mark flags those of the current pass), a flag
+    // per body, and one bit per contact-grid position to visit. Sized by World::create.
+    std::vector<std::uint32_t> moved_now, moved_before;
+    std::size_t moved_now_count = 0, moved_before_count = 0;
+    std::vector<std::uint8_t> moved_mark, body_mark;
+    std::vector<std::uint64_t> visit;
     std::uint64_t tick = 0;
     Random rng{};  // world events (placement, gripper failures)
+    // The trajectory hash (World::trajectory_hash()) and the quantised poses (x, y, heading,
+    // track angle) of the last step that it has not absorbed yet: robots [pending_from, size()).
+    // FNV-1a is a serial chain of 32 multiplies per robot; absorbed all at once at the end of a
+    // step it is most of the loop's time, absorbed robot by robot as each robot is read
+    // (MockHAL::read) it overlaps the sensors' work. Always absorbed in robot order, so the value
+    // does not depend on when or in which order robots read.
+    Fnv1a hash{};
+    std::vector<std::array<std::int64_t, 4>> pending_pose;
+    std::size_t pending_from = 0;
+    // Absorbs the pending poses of robots up to and including `last` (all with size()).
+    void absorb_poses_through(std::size_t last) {
+        const std::size_t end = last < pending_pose.size() ? last + 1 : pending_pose.size();
+        for (; pending_from < end; ++pending_from)
+            for (std::int64_t v : pending_pose[pending_from]) hash.add_signed(v);
+    }
 
     // Unit vectors of the sensor and LED bearings in the turret frame (precomputed).
     std::array<Vec2, proximity_sensor_count> proximity_dirs{};
@@ -112,10 +135,16 @@ struct WorldState {
     static constexpr double contact_margin = 0.03;  // m
     double contact_range() const { return 2.0 * params.sbot.radius + contact_margin; }
 
+    GridEntry contact_entry(std::size_t i) const {
+        return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
+    }
     void rebuild_contact_grid() {
-        contact_grid.rebuild(robots.size(), [this](std::size_t i) {
-            return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
-        });
+        contact_grid.rebuild(robots.size(), [this](std::size_t i) { return contact_entry(i); });
+    }
+    // The same when only the `count` robots listed in `moved` have moved since the last rebuild.
+    void refresh_contact_grid(const std::uint32_t* moved, std::size_t count) {
+        auto entry = [this](std::size_t i) { return contact_entry(i); };
+        if (!contact_grid.refresh(robots.size(), moved, count, entry)) contact_grid.rebuild(robots.size(), entry);
     }
 
     void rebuild_grid() {
