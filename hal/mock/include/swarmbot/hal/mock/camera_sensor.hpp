@@ -253,10 +253,11 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
 
     // Robots whose ring reaches into camera range (uninitialised scratch: filled before use).
     std::uint32_t near[camera_neighbour_capacity], near_slot[camera_neighbour_capacity];
-    double near_x[camera_neighbour_capacity], near_y[camera_neighbour_capacity];    // centre - o
-    double near_d2[camera_neighbour_capacity];  // squared centre distance
+    // (near_x, near_y, near_d2, near_gap: one more, for the occluder test's padding below)
+    double near_x[camera_neighbour_capacity + 1], near_y[camera_neighbour_capacity + 1];    // centre - o
+    double near_d2[camera_neighbour_capacity + 1];  // squared centre distance
     double near_hx[camera_neighbour_capacity], near_hy[camera_neighbour_capacity];  // heading
-    double near_gap[camera_neighbour_capacity];  // centre distance - radius
+    double near_gap[camera_neighbour_capacity + 1];  // centre distance - radius
     std::size_t near_count = 0;
     w.grid.for_each_nearby(near_entries, o, [&](const GridEntry& e) {
         if (e.index == i || near_count == camera_neighbour_capacity) return;
@@ -274,6 +275,9 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         near_gap[near_count] = std::sqrt(d2) - r;
         ++near_count;
     });
+    // A neighbour that can hide nothing after the last (the occluder test reads pairs).
+    near_x[near_count] = near_y[near_count] = near_d2[near_count] = 0.0;
+    near_gap[near_count] = std::numeric_limits<double>::infinity();
 
     // Every lit LED in range, grouped by owner (owner a's are [cand_begin[a], cand_begin[a + 1])):
     // offset from the observer, squared distance, colour; cand_max2[a] bounds the squared
@@ -359,12 +363,41 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
         const double max_dist = std::sqrt(cand_max2[a]);  // = the largest candidate distance (sqrt is monotone)
         // The neighbours that may hide one of a's candidates, listed without a branch per
         // neighbour (whether one may is unpredictable).
-        std::uint32_t occluder[camera_neighbour_capacity];
+        std::uint32_t occluder[camera_neighbour_capacity + 1];  // + 1: written past the last taken
         std::size_t occluders = 0;
-        for (std::size_t b = 0; b < near_count; ++b) {
-            occluder[occluders] = static_cast<std::uint32_t>(b);
-            const bool may = (b != a) & (near_gap[b] < max_dist) &
-                             may_occlude(near_x[a], near_y[a], near_d2[a], near_x[b], near_y[b], near_d2[b], lim);
+        std::size_t nb = 0;
+#if defined(__SSE2__)
+        {
+            // Two neighbours per vector, the same IEEE operations as may_occlude(); a pair past
+            // the last neighbour reads the padding, whose gap passes no test.
+            const __m128d ax = _mm_set1_pd(near_x[a]), ay = _mm_set1_pd(near_y[a]), a2 = _mm_set1_pd(near_d2[a]);
+            const __m128d limit = _mm_set1_pd(lim), limit_a2 = _mm_set1_pd(lim * near_d2[a]);
+            const __m128d reach = _mm_set1_pd(max_dist), zero = _mm_setzero_pd();
+            for (; nb < near_count; nb += 2) {
+                const __m128d bx = _mm_loadu_pd(near_x + nb), by = _mm_loadu_pd(near_y + nb);
+                const __m128d b2 = _mm_loadu_pd(near_d2 + nb);
+                const __m128d p = _mm_add_pd(_mm_mul_pd(ax, bx), _mm_mul_pd(ay, by));
+                const __m128d ex = _mm_sub_pd(bx, ax), ey = _mm_sub_pd(by, ay);
+                const __m128d before = _mm_cmplt_pd(b2, limit);
+                const __m128d after = _mm_cmplt_pd(_mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey)), limit);
+                const __m128d beside = _mm_cmplt_pd(_mm_sub_pd(_mm_mul_pd(b2, a2), _mm_mul_pd(p, p)), limit_a2);
+                const __m128d at_start = _mm_cmple_pd(p, zero), at_end = _mm_cmpge_pd(p, a2);
+                const __m128d past_start = _mm_andnot_pd(at_start, _mm_or_pd(_mm_and_pd(at_end, after),
+                                                                             _mm_andnot_pd(at_end, beside)));
+                const __m128d may = _mm_and_pd(_mm_cmplt_pd(_mm_loadu_pd(near_gap + nb), reach),
+                                               _mm_or_pd(_mm_and_pd(at_start, before), past_start));
+                const auto bits = static_cast<unsigned>(_mm_movemask_pd(may));
+                occluder[occluders] = static_cast<std::uint32_t>(nb);
+                occluders += (bits & 1u) & (nb != a ? 1u : 0u);
+                occluder[occluders] = static_cast<std::uint32_t>(nb + 1);
+                occluders += (bits >> 1) & (nb + 1 != a ? 1u : 0u);
+            }
+        }
+#endif
+        for (; nb < near_count; ++nb) {
+            occluder[occluders] = static_cast<std::uint32_t>(nb);
+            const bool may = (nb != a) & (near_gap[nb] < max_dist) &
+                             may_occlude(near_x[a], near_y[a], near_d2[a], near_x[nb], near_y[nb], near_d2[nb], lim);
             occluders += may ? 1 : 0;
         }
         if (occluders == 0) continue;
