@@ -196,9 +196,11 @@ __attribute__((target("avx2"))) inline void blob_geometry_avx2(const double* x, 
 }
 #endif
 
-// rank[l] = the number of keys[0, m) below block_keys[l], for l in [0, Block).
+// rank[l] = the number of keys[0, m) below block_keys[l], for l in [0, Block). Always inlined,
+// so that count_ranks_avx2() compiles this same body for AVX2.
 template <std::size_t Block>
-inline void count_ranks(const std::int32_t* keys, std::size_t m, const std::int32_t* block_keys, std::int32_t* rank) {
+[[gnu::always_inline]] inline void count_ranks(const std::int32_t* keys, std::size_t m, const std::int32_t* block_keys,
+                                               std::int32_t* rank) {
     std::int32_t count[Block] = {};  // local, so that the counts stay in vector registers
     for (std::size_t j = 0; j < m; ++j) {
         const std::int32_t kj = keys[j];
@@ -211,12 +213,7 @@ inline void count_ranks(const std::int32_t* keys, std::size_t m, const std::int3
 template <std::size_t Block>
 __attribute__((target("avx2"))) inline void count_ranks_avx2(const std::int32_t* keys, std::size_t m,
                                                              const std::int32_t* block_keys, std::int32_t* rank) {
-    std::int32_t count[Block] = {};  // local, so that the counts stay in vector registers
-    for (std::size_t j = 0; j < m; ++j) {
-        const std::int32_t kj = keys[j];
-        for (std::size_t l = 0; l < Block; ++l) count[l] += kj < block_keys[l] ? 1 : 0;
-    }
-    for (std::size_t l = 0; l < Block; ++l) rank[l] = count[l];
+    count_ranks<Block>(keys, m, block_keys, rank);
 }
 #endif
 
