@@ -520,3 +520,5 @@ inline void camera_reading(const WorldState& w, std::size_t i, CameraReading& ou
 }
 
 }  // namespace swarmbot::mock
+
+#undef SWARMBOT_MOCK_AVX2  // this header's own switch: not left defined for the files that include it
