@@ -37,3 +37,7 @@ target_link_libraries(bench_mock PRIVATE swarmbot::hal_mock)
 swarmbot_warnings(bench_mock)
 add_test(NAME bench_mock COMMAND bench_mock)
 set_tests_properties(bench_mock PROPERTIES LABELS bench)
+# bench_mock --cpu: pins to a CPU that exists, and rejects one that does not with status 2.
+add_test(NAME bench_mock.pinned COMMAND bench_mock --cpu 0 --sizes 3,30 --robot-steps 3000)
+add_test(NAME bench_mock.bad_cpu COMMAND sh -c "$<TARGET_FILE:bench_mock> --cpu 4096; test $? -eq 2")
+set_tests_properties(bench_mock.pinned bench_mock.bad_cpu PROPERTIES LABELS unit)

@@ -9,6 +9,11 @@
 // can be checked to leave every trajectory bit-identical (same --robot-steps, same seed).
 // Time is the process's CPU time (one thread: the cost on one core, unaffected by other
 // processes competing for the machine), measured after a warm-up of a tenth of the ticks.
+// CPU time does not hide a physical core that is shared with another tenant's thread (SMT on a
+// virtual machine's host): such a core does the same instructions more slowly. --cpu N pins the
+// run to one logical CPU so that each CPU of a machine can be measured on its own.
+
+#include <sched.h>
 
 #include <ctime>
 #include <cmath>
@@ -28,10 +33,11 @@ using namespace swarmbot::mock;
 
 void usage(std::FILE* f) {
     std::fprintf(f,
-                 "usage: bench_mock [--robot-steps N] [--seed S] [--sizes a,b,...] [--print-hash]\n"
+                 "usage: bench_mock [--robot-steps N] [--seed S] [--sizes a,b,...] [--cpu N] [--print-hash]\n"
                  "  --robot-steps N  robot-steps measured per swarm size (default 300000)\n"
                  "  --seed S         world and random-walk seed (default 1)\n"
                  "  --sizes LIST     comma-separated swarm sizes (default 3,30,300,3000)\n"
+                 "  --cpu N          run pinned to logical CPU N (default: wherever the scheduler puts it)\n"
                  "  --print-hash     also print each run's trajectory_hash and sensor checksum\n"
                  "Prints: robots=N robot_steps_per_s=X per size (per second of CPU time, one core).\n"
                  "Worlds have about 4 robots per m^2; every robot reads all sensors each tick.\n");
@@ -133,6 +139,18 @@ int main(int argc, char** argv) {
         }
         if (arg == "--print-hash") {
             print_hash = true;
+            continue;
+        }
+        if (arg == "--cpu") {
+            if (a + 1 >= argc) return bad_argument("--cpu", "missing value");
+            std::uint64_t cpu = 0;
+            if (!parse_u64(argv[++a], cpu) || cpu >= CPU_SETSIZE)
+                return bad_argument("--cpu", "must be an integer in [0, CPU_SETSIZE)");
+            cpu_set_t set;
+            CPU_ZERO(&set);
+            CPU_SET(static_cast<int>(cpu), &set);
+            if (sched_setaffinity(0, sizeof set, &set) != 0)
+                return bad_argument("--cpu", "not a CPU this process may run on (see nproc, taskset -p $$)");
             continue;
         }
         if (arg == "--robot-steps" || arg == "--seed" || arg == "--sizes") {
