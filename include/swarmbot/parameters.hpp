@@ -172,6 +172,17 @@ struct Parameters {
 
     // ---- Connected coordination (seed: 20 degree tolerance) ----
     float orientation_tolerance = deg_to_rad(20.0f);
+    // The lead's Rotate turns the swarm-bot until its axis is within this of the remembered hill
+    // orientation: inside the seed's 20 deg band rather than at its edge. Turning only as far as
+    // the edge left no room for the 10 deg or so the axis turns on the way back to the hill (its
+    // members start driving a few ticks apart, each after its own track turn), so it often met
+    // the hill just outside the band again and retreated once more (on the 30 deg hill at angle 45
+    // some swarm-bots retreated and rotated until the time limit). Swept in the mock (coordination, 30 deg hill, 1,000 paired trials in each of eight
+    // cells: angles 0, 20, 45, 60, 80; at 60 also accelerometer 5 deg, camera 10% + 2 deg,
+    // camera 30%), trials won / lost against 20 deg: 10 deg 248 / 170, 7 deg 270 / 190, 5 deg
+    // 288 / 184, 3 deg 305 / 170. Biggest gains at 45 deg (80.2 -> 84.3%) and with 5 deg of
+    // accelerometer noise (73.8 -> 76.3%); none of the cells lost more than 0.4 points.
+    float rotate_stop_tolerance = deg_to_rad(5.0f);
     float lead_retreat_duration = 6.0f;  // s; the lead's Anti Phototaxis timeout
     float rotate_speed_fraction = 0.5f;
     // Follower in Rotate: "only red in front" must be read this many ticks running to advance

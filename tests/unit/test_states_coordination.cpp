@@ -236,8 +236,13 @@ TEST_CASE("Lead Rotate: turns anti-clockwise or clockwise as needed, green towar
         CHECK(h.command.leds[towards] == Colour::green);
         CHECK(h.command.leds[(towards + 4) % 8] == Colour::red);
         CHECK(h.command.turret_rotation_speed != 0.0f);
-        // Once the axis is appropriate (followers behind, away from the hill) -> Responsive Phototaxis.
-        h.percepts.neighbour_bearing = pi - 0.1f;
+        // Inside the 20 deg the hill is judged by, but not yet within rotate_stop_tolerance of it:
+        // it turns on, so that the drift on the way back to the hill leaves it inside the 20 deg.
+        h.percepts.neighbour_bearing = wrap_angle(pi - sign * deg_to_rad(12.0f));
+        h.step();
+        CHECK(h.in<LeadRotate<C>>());
+        // Once the axis is that close (followers behind, away from the hill) -> Responsive Phototaxis.
+        h.percepts.neighbour_bearing = wrap_angle(pi - sign * deg_to_rad(3.0f));
         h.step();
         CHECK(h.in<LeadResponsive>());
     }

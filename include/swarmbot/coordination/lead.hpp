@@ -214,6 +214,8 @@ struct LeadAntiPhototaxis {
 // Rotate (red and green LEDs), lead: turn the swarm-bot until its axis is appropriate for the
 // remembered hill with the lead nearest the hill, by moving perpendicular to the axis; green
 // LEDs on the side it moves towards, red on the other. Then -> Responsive Phototaxis.
+// "Appropriate" here is Parameters::rotate_stop_tolerance, well inside the 20 deg the lead
+// judges the hill by, so that the axis still lies inside those 20 deg when it meets the hill.
 template <class X>
 struct LeadRotate {
     static constexpr const char* name = "Rotate";
@@ -230,7 +232,7 @@ struct LeadRotate {
             return;
         }
         last_error = coordination::lead_rotation_error(p, c.memory);
-        if (std::fabs(last_error) <= prm.orientation_tolerance) {
+        if (std::fabs(last_error) <= prm.rotate_stop_tolerance) {
             ctl.template transit<LeadResponsivePhototaxis<X>>();
             return;
         }
