@@ -27,6 +27,9 @@ struct Memory {
     bool hill_remembered = false;
     float hill_relative_to_light = 0.0f;
     int retreat_cycles = 0;  // lead: how many retreat-and-rotate cycles it has started
+    // Lead: no driving in Responsive Phototaxis before this tick (set on leaving Rotate,
+    // Parameters::lead_advance_delay).
+    std::uint64_t lead_drive_after = 0;
     // A connected s-bot's track steering (behaviours::TrackSteering), across its states.
     behaviours::TrackSteering tracks{};
     // The accelerometer's noise, estimated every tick (Controller::tick), for hill detection.

@@ -183,6 +183,18 @@ struct Parameters {
     // 288 / 184, 3 deg 305 / 170. Biggest gains at 45 deg (80.2 -> 84.3%) and with 5 deg of
     // accelerometer noise (73.8 -> 76.3%); none of the cells lost more than 0.4 points.
     float rotate_stop_tolerance = deg_to_rad(5.0f);
+    // Leaving Rotate, the lead drives only this long after its own start hold
+    // (connected_start_hold). Each follower leaves Rotate advance_confirm_ticks + 1 ticks after
+    // the s-bot it grips, so the lead of a chain of three drove alone for 0.4 s, then with the
+    // middle s-bot for 0.4 s, pushing one end of the chain round before it met the hill (most at
+    // angle 80, where the chain drives nearly sideways). Two such hops, 0.8 s, start the chain's
+    // two ends together; the middle s-bot, at the centroid, turns nothing starting first.
+    // Measured with the follower's retreat reading of coordination::retreat_signalled, in the
+    // eight cells of rotate_stop_tolerance (1,000 paired trials each), trials won / lost against
+    // neither: 0 / 0.4 / 0.8 / 1.2 s 65 / 116, 91 / 53, 102 / 62, 93 / 96 (without the wait the
+    // reading lost 67 trials at angle 80: the turned chains met the hill outside the 20 deg again
+    // and again); the wait alone: 61 / 67.
+    float lead_advance_delay = 0.8f;  // s
     float lead_retreat_duration = 6.0f;  // s; the lead's Anti Phototaxis timeout
     float rotate_speed_fraction = 0.5f;
     // Follower in Rotate: "only red in front" must be read this many ticks running to advance

@@ -145,7 +145,8 @@ TEST_CASE("connected coordination under 4 and 5 deg of accelerometer noise: hill
     // (AccelerometerNoise) and the verdict waiting on an uncertain mean: 48% (4 deg: 57%). With
     // the lone s-bots' danger test and Anti Phototaxis's slope reading the mean of the last
     // readings (AccelerometerNoise::topple_risk, on_slope): 71% (4 deg: 86%). With the lead's
-    // Rotate turning to within 5 deg (Parameters::rotate_stop_tolerance): 74% (4 deg: 87%).
+    // Rotate turning to within 5 deg (Parameters::rotate_stop_tolerance): 74% (4 deg: 87%); with
+    // the chain's retreat read from the gripped s-bot and the lead's wait after Rotate: 76% (88%).
     for (const double noise : {4.0, 5.0}) {
         Scenario sc{30, 60, 3, default_time_limit_s, 0.0};
         sc.faults.accelerometer_noise_deg = noise;

@@ -283,6 +283,53 @@ TEST_CASE("Follower Responsive Phototaxis: hill detected or green -> Anti Photot
     }
 }
 
+TEST_CASE("Follower Responsive Phototaxis: the gripped s-bot's retreat counts while the s-bot behind still shows red") {
+    // The middle of a chain of three: the lead it grips has turned green (retreat); the last
+    // follower, gripping this one from behind, is still red.
+    StateHarness<C> h;
+    h.start_in<FollowerResponsive>();
+    h.percepts = light_ahead();
+    h.percepts.gripper.connected = true;
+    gripped_shows(h.percepts, Colour::green, Colour::green);
+    see(h.percepts.red, pi, 0.07f);
+    h.step();
+    CHECK(h.in<FollowerAntiPhototaxis<C>>());
+}
+
+TEST_CASE("Follower Responsive Phototaxis: a gripped s-bot showing red on one side is no retreat") {
+    // Red on one side and green on the other is how Rotate reads (Follower Rotate), not a retreat.
+    StateHarness<C> h;
+    h.start_in<FollowerResponsive>();
+    h.percepts = light_ahead();
+    h.percepts.gripper.connected = true;
+    gripped_shows(h.percepts, Colour::red, Colour::green);
+    see(h.percepts.red, pi, 0.07f);
+    h.step(5);
+    CHECK(h.in<FollowerResponsive>());
+}
+
+TEST_CASE("Lead leaving Rotate: drives lead_advance_delay after its start hold, so the chain's far end starts with it") {
+    StateHarness<C> h;
+    h.start_in<LeadRotate<C>>();
+    h.memory.invitation.gripped_by_another = true;  // a follower gripped it in Wait
+    h.memory.hill_remembered = true;
+    h.memory.hill_relative_to_light = 0.0f;  // hill towards the light
+    h.percepts = light_ahead(0.0f);
+    follower_at(h.percepts, pi);  // followers behind, away from the hill: the axis is right
+    h.step();
+    REQUIRE(h.in<LeadResponsive>());
+    const auto wait_ticks =
+        static_cast<int>(std::lround((h.params.connected_start_hold + h.params.lead_advance_delay) / h.params.control_period));
+    REQUIRE(h.params.lead_advance_delay > 0.0f);
+    h.step(wait_ticks - 1);
+    CHECK(h.in<LeadResponsive>());
+    CHECK(h.command.left_track_speed == 0.0f);
+    CHECK(h.command.right_track_speed == 0.0f);
+    h.step();
+    CHECK(h.command.left_track_speed > 0.0f);
+    CHECK(h.command.right_track_speed > 0.0f);
+}
+
 TEST_CASE("Follower Anti Phototaxis: retreats until it sees red and green in front -> Rotate") {
     StateHarness<C> h;
     h.start_in<FollowerAntiPhototaxis<C>>();

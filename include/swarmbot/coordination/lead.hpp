@@ -114,10 +114,19 @@ inline Judgement judge_orientation(const HillMeasurement& hill, float axis_beari
 
 // A neighbouring s-bot signals retreat: it shows green and no red. (An s-bot still in Rotate
 // shows red and green; taking that for a retreat would restart the cycle the moment it ends.)
+// A follower also reads the s-bot it grips on its own: green on both sides of it and no red is
+// that s-bot's retreat ("if the follower s-bot ... perceives green"), whatever the s-bot that
+// grips this one still shows behind it. Read together with every other near LED, that s-bot's
+// red hid the green: the middle follower of a chain of three passed the lead's retreat on only
+// once it met the hill itself, a second or two later, while the lead backed away at one end
+// and the last follower still climbed at the other, turning the chain on the slope. (A gripped
+// s-bot in Rotate shows red on one side, as Follower Rotate reads it, so this is no Rotate.)
 inline bool retreat_signalled(const Percepts& p, const Parameters& prm) {
     const bool green_near = p.green.seen && p.green.distance < prm.neighbour_range;
     const bool red_near = p.red.seen && p.red.distance < prm.neighbour_range;
-    return green_near && !red_near;
+    const bool gripped_retreats =
+        p.gripper.connected && p.green.gripped_left && p.green.gripped_right && !p.red.gripped_seen;
+    return (green_near && !red_near) || gripped_retreats;
 }
 // Lead, in Rotate: signed angle (turret frame) by which the swarm-bot must turn so that the
 // followers lie on the side away from the remembered hill (the lead then meets it first).
@@ -177,7 +186,9 @@ struct LeadResponsivePhototaxis {
             }
         }
         if (p.light_visible) {
-            c.steer_connected(p.light_bearing, c.params.max_track_speed);
+            // Leaving Rotate, it waits for the chain's far end (Parameters::lead_advance_delay).
+            const bool waiting = c.tick < c.memory.lead_drive_after;
+            c.steer_connected(p.light_bearing, waiting ? 0.0f : c.params.max_track_speed);
         } else {
             behaviours::stop_tracks(c.command);
         }
@@ -233,6 +244,8 @@ struct LeadRotate {
         }
         last_error = coordination::lead_rotation_error(p, c.memory);
         if (std::fabs(last_error) <= prm.rotate_stop_tolerance) {
+            const float wait = prm.connected_start_hold + prm.lead_advance_delay;
+            c.memory.lead_drive_after = c.tick + static_cast<std::uint64_t>(std::lround(wait / prm.control_period));
             ctl.template transit<LeadResponsivePhototaxis<X>>();
             return;
         }
