@@ -283,29 +283,24 @@ TEST_CASE("Follower Responsive Phototaxis: hill detected or green -> Anti Photot
     }
 }
 
-TEST_CASE("Follower Responsive Phototaxis: the gripped s-bot's retreat counts while the s-bot behind still shows red") {
-    // The middle of a chain of three: the lead it grips has turned green (retreat); the last
-    // follower, gripping this one from behind, is still red.
-    StateHarness<C> h;
-    h.start_in<FollowerResponsive>();
-    h.percepts = light_ahead();
-    h.percepts.gripper.connected = true;
-    gripped_shows(h.percepts, Colour::green, Colour::green);
-    see(h.percepts.red, pi, 0.07f);
-    h.step();
-    CHECK(h.in<FollowerAntiPhototaxis<C>>());
-}
-
-TEST_CASE("Follower Responsive Phototaxis: a gripped s-bot showing red on one side is no retreat") {
-    // Red on one side and green on the other is how Rotate reads (Follower Rotate), not a retreat.
-    StateHarness<C> h;
-    h.start_in<FollowerResponsive>();
-    h.percepts = light_ahead();
-    h.percepts.gripper.connected = true;
-    gripped_shows(h.percepts, Colour::red, Colour::green);
-    see(h.percepts.red, pi, 0.07f);
-    h.step(5);
-    CHECK(h.in<FollowerResponsive>());
+TEST_CASE("Follower Responsive Phototaxis: the gripped s-bot's own LEDs say retreat, whatever the s-bot behind shows") {
+    // The middle of a chain of three; the last follower, gripping this one from behind, is red.
+    // The gripped s-bot green on both sides is its retreat; red on one side and green on the
+    // other is how Rotate reads (Follower Rotate), not a retreat.
+    struct Case {
+        Colour left, right;
+        bool retreats;
+    };
+    for (const Case k : {Case{Colour::green, Colour::green, true}, Case{Colour::red, Colour::green, false}}) {
+        StateHarness<C> h;
+        h.start_in<FollowerResponsive>();
+        h.percepts = light_ahead();
+        h.percepts.gripper.connected = true;
+        gripped_shows(h.percepts, k.left, k.right);
+        see(h.percepts.red, pi, 0.07f);
+        h.step(5);
+        CHECK(h.in<FollowerAntiPhototaxis<C>>() == k.retreats);
+    }
 }
 
 TEST_CASE("Lead leaving Rotate: drives lead_advance_delay after its start hold, so the chain's far end starts with it") {
