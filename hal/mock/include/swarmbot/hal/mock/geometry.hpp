@@ -47,6 +47,12 @@ struct Vec2 {
     double norm() const { return std::sqrt(norm2()); }
 };
 
+// Coefficients of fast_atan2's polynomial in s = a^2, lowest power first. The camera's SIMD
+// copies of fast_atan2 (camera_sensor.hpp) read them from here and evaluate them in the same
+// order, so every path gives the same bearing bit for bit.
+inline constexpr double fast_atan2_c0 = 0.9998660, fast_atan2_c1 = -0.3302995, fast_atan2_c2 = 0.1801410,
+                        fast_atan2_c3 = -0.0851330, fast_atan2_c4 = 0.0208351;
+
 // atan2 from a polynomial (Abramowitz & Stegun 4.4.49: |error| <= 1e-5 rad), several times
 // cheaper than std::atan2; used for sensor bearings, whose real resolution is far coarser.
 inline double fast_atan2(double y, double x) {
@@ -54,7 +60,7 @@ inline double fast_atan2(double y, double x) {
     const double hi = ax > ay ? ax : ay, lo = ax > ay ? ay : ax;
     if (hi == 0.0) return 0.0;
     const double a = lo / hi, s = a * a;
-    double r = a * (0.9998660 + s * (-0.3302995 + s * (0.1801410 + s * (-0.0851330 + s * 0.0208351))));
+    double r = a * (fast_atan2_c0 + s * (fast_atan2_c1 + s * (fast_atan2_c2 + s * (fast_atan2_c3 + s * fast_atan2_c4))));
     if (ay > ax) r = 0.5 * pi_d - r;
     if (x < 0.0) r = pi_d - r;
     return y < 0.0 ? -r : r;
