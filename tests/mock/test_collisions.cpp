@@ -58,3 +58,31 @@ TEST_CASE("overlapping placements are separated by the next step", "[mock][colli
     w.step();
     CHECK(w.max_overlap() <= 0.001);
 }
+
+TEST_CASE("a push is shared in inverse proportion to the bodies' masses", "[mock][collisions]") {
+    const WorldParams p = bare_params(4);
+    World w = make_world(p);
+    const double r = p.sbot.radius;
+    // A swarm-bot of two along x (robot 1 grips robot 0 from the left), and a lone robot 2
+    // overlapping robot 0 by 3 cm from the right. Robot 3 stands far away.
+    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE_FALSE(w.set_pose(1, 0.5, 1.0, 0.0, 0.0).has_value());
+    REQUIRE_FALSE(w.connect(1, 0, true).has_value());
+    REQUIRE_FALSE(w.set_pose(2, 1.0 + 2.0 * r - 0.03, 1.0, 0.0, 0.0).has_value());
+    REQUIRE_FALSE(w.set_pose(3, 2.5, 1.8, 0.0, 0.0).has_value());
+    const double pair_x = w.robot(0).x, lone_x = w.robot(2).x, other_x = w.robot(1).x;
+    w.step();
+    CHECK(w.max_overlap() <= 0.001);
+    // The lone robot takes two thirds of the 3 cm, the swarm-bot one third, as one rigid body.
+    CHECK(w.robot(2).x - lone_x == Approx(0.02).margin(0.001));
+    CHECK(pair_x - w.robot(0).x == Approx(0.01).margin(0.001));
+    CHECK(other_x - w.robot(1).x == Approx(0.01).margin(0.001));
+    // Two lone robots: half each.
+    REQUIRE_FALSE(w.release(1).has_value());
+    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE_FALSE(w.set_pose(1, 0.5, 1.0, 0.0, 0.0).has_value());
+    REQUIRE_FALSE(w.set_pose(2, 1.0 + 2.0 * r - 0.03, 1.0, 0.0, 0.0).has_value());
+    w.step();
+    CHECK(w.robot(2).x - (1.0 + 2.0 * r - 0.03) == Approx(0.015).margin(0.001));
+    CHECK(1.0 - w.robot(0).x == Approx(0.015).margin(0.001));
+}

@@ -2,10 +2,13 @@
 // Non-overlap of bodies and walls, resolved by projection.
 //
 // After each motion substep, every pair of robots of different bodies that overlap (centre
-// distance < 2 radius) is pushed apart along the line of centres by the penetration depth:
-// half each when both bodies can move, all of it by the movable one when the other has toppled
-// (toppled bodies are fixed); a push that would cross a wall stops at the wall and the other
-// body takes the rest. A push translates the whole body, never rotates it, so swarm-bots stay
+// distance < 2 radius) is pushed apart along the line of centres by the penetration depth,
+// shared in inverse proportion to the bodies' masses when both can move (equal s-bots: a body
+// of n s-bots takes n_other / (n + n_other) of it, so two lone s-bots take half each and a lone
+// s-bot pushing a swarm-bot of two moves it a third as far as a lone one; before, every body
+// took half, and a lone s-bot pushed a waiting swarm-bot of any size as easily as a lone
+// s-bot), all of it by the movable one when the other has toppled (toppled bodies are fixed);
+// a push that would cross a wall stops at the wall and the other body takes the rest. A push translates the whole body, never rotates it, so swarm-bots stay
 // exactly rigid. Then each body is translated back inside the walls. These two passes are
 // repeated sim.collision_iterations times (Gauss-Seidel style: each push is applied at once, so
 // a later pair sees it) until no pair overlapped by more than sim.collision_tolerance, at most
@@ -102,7 +105,9 @@ inline double separate_entry(WorldState& w, std::size_t k) {
         // Each movable body takes its share; what a wall stops one body from taking, the
         // other takes (and then the first again, if the second is stopped too).
         double rest = pen;
-        if (!fi) rest += translate_within_walls(w, bi, n * (-pen * (fj ? 1.0 : 0.5))).dot(n);
+        const double size_i = static_cast<double>(w.body_size(bi)), size_j = static_cast<double>(w.body_size(bj));
+        const double share_i = fj ? 1.0 : size_j / (size_i + size_j);  // inverse mass (equal s-bots)
+        if (!fi) rest += translate_within_walls(w, bi, n * (-pen * share_i)).dot(n);
         if (!fj && rest > 0.0) rest -= translate_within_walls(w, bj, n * rest).dot(n);
         if (!fi && rest > 0.0) translate_within_walls(w, bi, n * (-rest));
     });
@@ -152,42 +157,49 @@ inline double separate_pairs_after_moves(WorldState& w) {
     return worst;
 }
 
-// Translate body b back inside the arena walls if it is movable and crosses one.
-inline void keep_body_inside_walls(WorldState& w, std::size_t b) {
-    if (body_fixed(w, b)) return;
+// Translate body b back inside the arena walls if it is movable and crosses one. Returns how
+// far it moved (m; 0 when it did not).
+inline double keep_body_inside_walls(WorldState& w, std::size_t b) {
+    if (body_fixed(w, b)) return 0.0;
     if (w.body_size(b) == 1) {
         // A lone robot clear of every wall: wall_shift() would return zero (it shifts only
         // where one of these differences is positive), so skip it.
         const double r = w.radius();
         const double x_max = w.params.arena_length - r, y_max = w.params.arena_width - r;
         const Vec2 p = w.robots[w.body_members[w.body_start[b]]].position;
-        if (!(r - p.x > 0.0) && !(p.x - x_max > 0.0) && !(r - p.y > 0.0) && !(p.y - y_max > 0.0)) return;
+        if (!(r - p.x > 0.0) && !(p.x - x_max > 0.0) && !(r - p.y > 0.0) && !(p.y - y_max > 0.0)) return 0.0;
     }
     const Vec2 d = wall_shift(w, b);
-    if (d.x != 0.0 || d.y != 0.0) translate_body(w, b, d);
+    if (d.x == 0.0 && d.y == 0.0) return 0.0;
+    translate_body(w, b, d);
+    return d.norm();
 }
 
-// Translate each movable body back inside the arena walls.
-inline void keep_inside_walls(WorldState& w) {
-    for (std::size_t b = 0; b < w.body_count; ++b) keep_body_inside_walls(w, b);
+// Translate each movable body back inside the arena walls. Returns the largest move (m).
+inline double keep_inside_walls(WorldState& w) {
+    double moved = 0.0;
+    for (std::size_t b = 0; b < w.body_count; ++b) moved = std::max(moved, keep_body_inside_walls(w, b));
+    return moved;
 }
 
 // The same after a pass after the first, for the bodies of the robots this pass or the previous
 // one moved: any other body stood still since the previous pass found it inside the walls (a
 // body that pass translated back is among those it moved, and is checked again: rounding may
 // leave it a hair outside). Each body's translation depends on its own members only, so the
-// order does not matter.
-inline void keep_moved_inside_walls(WorldState& w) {
-    auto check = [&w](std::uint32_t robot) {
+// order does not matter. Returns the largest move (m).
+inline double keep_moved_inside_walls(WorldState& w) {
+    double moved = 0.0;
+    auto check = [&w, &moved](std::uint32_t robot) {
         const std::uint32_t b = w.body_of[robot];
         if (w.body_mark[b] != 0) return;
         w.body_mark[b] = 1;
-        keep_body_inside_walls(w, b);
+        moved = std::max(moved, keep_body_inside_walls(w, b));
     };
     for (std::size_t m = 0; m < w.moved_before_count; ++m) check(w.moved_before[m]);
     for (std::size_t m = 0; m < w.moved_now_count; ++m) check(w.moved_now[m]);  // grows as bodies move
     for (std::size_t m = 0; m < w.moved_before_count; ++m) w.body_mark[w.body_of[w.moved_before[m]]] = 0;
     for (std::size_t m = 0; m < w.moved_now_count; ++m) w.body_mark[w.body_of[w.moved_now[m]]] = 0;
+    return moved;
 }
 
 // Forgets the robots the current pass moved after making them those of the previous pass.
@@ -202,10 +214,13 @@ inline void start_collision_pass(WorldState& w) {
 inline void resolve_collisions(WorldState& w) {
     start_collision_pass(w);  // the first pass: every robot may have moved (move_bodies)
     for (int it = 0; it < w.params.sim.collision_iterations; ++it) {
+        // A pass is done when no pair overlapped and no body had to be moved back inside the
+        // walls: a body the motion took through a wall is moved back by the wall pass, after the
+        // pair pass, and may land on a neighbour the pair pass did not see it touch.
         double worst = 0.0;
         if (it == 0) {
             worst = separate_pairs(w);
-            keep_inside_walls(w);
+            worst = std::max(worst, keep_inside_walls(w));
         } else {
             start_collision_pass(w);
             // In a pile-up robots can be pushed further than the candidate margin over several
@@ -213,7 +228,7 @@ inline void resolve_collisions(WorldState& w) {
             // robots the previous pass moved: the others are unchanged).
             w.refresh_contact_grid(w.moved_before.data(), w.moved_before_count);
             worst = separate_pairs_after_moves(w);
-            keep_moved_inside_walls(w);
+            worst = std::max(worst, keep_moved_inside_walls(w));
         }
         if (worst <= w.params.sim.collision_tolerance) break;
     }
