@@ -18,6 +18,10 @@ struct Memory {
     // Set when this s-bot stayed Assembly Seed until the timeout: in the connected
     // coordination strategy it continues as the lead s-bot; otherwise as a follower.
     bool seeded = false;
+    // Set when Self Assemble gave up (Parameters::self_assemble_give_up_time) and this s-bot
+    // waits as a seed would; cleared when it becomes a seed. Such an s-bot does not go back to
+    // Aggregate from Wait (wait.hpp): it gave up on the red it saw.
+    bool gave_up_assembly = false;
     // Who has gripped this one since it last became a seed or assembled (linear morphology: it
     // invites no more grips, and asks a second gripper to let go). Reset by Assembly Seed and
     // Self Assemble on entry.
@@ -84,9 +88,13 @@ struct ControlContext {
     // turning the tracks relative to it turns the turret over the tracks and leaves the tracks
     // where they point (found in the mock: lone seeds stood still in Connected Phototaxis,
     // tracks more than 45 deg off the light, for the rest of the trial).
-    void steer_connected(float bearing, float speed) {
+    // Count the ticks running on which nothing touched this s-bot's ring (alone()).
+    void note_ring_contact() {
         int& untouched = memory.invitation.untouched_ticks;
         untouched = (percepts.gripper.connected || percepts.red_attached()) ? 0 : std::min(untouched + 1, params.alone_confirm_ticks);
+    }
+    void steer_connected(float bearing, float speed) {
+        note_ring_contact();
         if (alone()) {
             memory.tracks = behaviours::TrackSteering{};  // a new motion if it is gripped later
             behaviours::head_towards(command, percepts, params, bearing, speed);

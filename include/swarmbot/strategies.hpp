@@ -52,7 +52,8 @@ struct ConnectedPhototaxisAfterWait {
     // Self Assemble's perceptron, evolved against structures lit all round.
     static constexpr const PerceptronWeights* assembly_weights = &self_assembly_weights;
     using after_wait = hsm::transitions<ConnectedPhototaxis<X, BaseRole>>;
-    using wait_transitions = after_wait;
+    // Wait may also hand back to Aggregate: a seed nobody joined that sees red (wait.hpp).
+    using wait_transitions = hsm::transitions<ConnectedPhototaxis<X, BaseRole>, Aggregate<X>>;
     using nodes = hsm::type_list<hsm::leaf<ConnectedPhototaxis<X, BaseRole>>>;
     template <class Control>
     static void leave_wait(ControlContext&, Control& ctl) {
@@ -72,9 +73,10 @@ struct CoordinationAfterWait {
     // controller estimates every tick (AccelerometerNoise); the other strategies skip that work.
     static constexpr bool estimates_accelerometer_noise = true;
     using after_wait = hsm::transitions<LeadResponsivePhototaxis<X>, FollowerResponsivePhototaxis<X>>;
-    // Wait may also hand back to Self Assemble: the linear-morphology repair (wait.hpp).
+    // Wait may also hand back to Self Assemble (the linear-morphology repair) and to Aggregate
+    // (a seed nobody joined that sees red), wait.hpp.
     using wait_transitions =
-        hsm::transitions<LeadResponsivePhototaxis<X>, FollowerResponsivePhototaxis<X>, SelfAssemble<X>>;
+        hsm::transitions<LeadResponsivePhototaxis<X>, FollowerResponsivePhototaxis<X>, SelfAssemble<X>, Aggregate<X>>;
     using nodes = hsm::type_list<
         hsm::composite<LeadSbot<X>, hsm::leaf<LeadResponsivePhototaxis<X>>, hsm::leaf<LeadAntiPhototaxis<X>>,
                        hsm::leaf<LeadRotate<X>>, hsm::leaf<ConnectedPhototaxis<X, LeadRole>>>,

@@ -462,6 +462,54 @@ TEST_CASE("Wait: red and stationary while any green is seen, -> Connected Photot
     CHECK(h.in<ConnectedPhototaxis<B, BaseRole>>());
 }
 
+TEST_CASE("Wait, our addition: a seed nobody joined that sees red goes back to Aggregate") {
+    StateHarness<B> h;
+    h.memory.seeded = true;  // its Assembly Seed timeout expired
+    h.start_in<Wait<B>>();
+    h.percepts = light_ahead();
+    see(h.percepts.green, 2.0f, 0.45f);  // an s-bot still assembling: Wait holds
+    see(h.percepts.red, 1.0f, 0.30f);    // another seed, or an s-bot assembled to one
+    const int alone = h.params.alone_confirm_ticks;
+    SECTION("alone for a second: Aggregate, no longer the seed") {
+        h.step(alone - 1);
+        CHECK(h.in<Wait<B>>());
+        h.step();
+        CHECK(h.in<Aggregate<B>>());
+        CHECK_FALSE(h.memory.seeded);
+    }
+    SECTION("an s-bot that grips it touches its ring: it stays") {
+        h.percepts.attached_count = 1;
+        h.percepts.attached_bearings[0] = 0.5f;
+        h.step(3 * alone);
+        CHECK(h.in<Wait<B>>());
+    }
+    SECTION("touched once within the second: it waits a second from then") {
+        h.step(alone - 2);
+        h.percepts.attached_count = 1;
+        h.step();
+        h.percepts.attached_count = 0;
+        h.step(alone - 1);
+        CHECK(h.in<Wait<B>>());
+        h.step();
+        CHECK(h.in<Aggregate<B>>());
+    }
+    SECTION("it gave up Self Assemble: it stays") {
+        h.memory.gave_up_assembly = true;
+        h.step(3 * alone);
+        CHECK(h.in<Wait<B>>());
+    }
+    SECTION("an s-bot that assembled (not the seed): it stays") {
+        h.memory.seeded = false;
+        h.step(3 * alone);
+        CHECK(h.in<Wait<B>>());
+    }
+    SECTION("no red seen: it stays") {
+        h.percepts.red = ColourPercept{};
+        h.step(3 * alone);
+        CHECK(h.in<Wait<B>>());
+    }
+}
+
 TEST_CASE("Connected Phototaxis: red, turret fixed, tracks rotate towards the light, then drive") {
     StateHarness<B> h;
     h.start_in<ConnectedPhototaxis<B, BaseRole>>();

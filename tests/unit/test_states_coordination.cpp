@@ -68,6 +68,25 @@ TEST_CASE("Wait: the s-bot that seeded continues as the lead, any other as a fol
     static_assert(!strategy_machine<C>::contains<ConnectedPhototaxis<C, BaseRole>>);
 }
 
+TEST_CASE("Wait, linear morphology: a seed that noted a grip is not alone, whatever touches it now") {
+    StateHarness<C> h;
+    h.memory.seeded = true;
+    h.start_in<Wait<C>>();
+    h.percepts = light_ahead();
+    see(h.percepts.green, 2.0f, 0.45f);
+    see(h.percepts.red, 1.0f, 0.30f);  // the rear invitation of the s-bot that grips it
+    SECTION("gripped: the follower's grip signal went dark, it still stays") {
+        h.memory.invitation.gripped_by_another = true;
+        h.step(3 * h.params.alone_confirm_ticks);
+        CHECK(h.in<Wait<C>>());
+    }
+    SECTION("nobody gripped it: Aggregate, and it is no longer the lead") {
+        h.step(h.params.alone_confirm_ticks);
+        CHECK(h.in<Aggregate<C>>());
+        CHECK_FALSE(h.memory.seeded);
+    }
+}
+
 TEST_CASE("Lead Responsive Phototaxis: red, collective phototaxis with the tracks towards the light") {
     StateHarness<C> h;
     h.start_in<LeadResponsive>();

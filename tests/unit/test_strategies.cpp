@@ -31,10 +31,12 @@ const std::set<std::pair<std::string, std::string>> figure2{
     {"Aggregate", "Self Assemble"},                {"Aggregate", "Assembly Seed"},
     {"Assembly Seed", "Aggregate"},                {"Assembly Seed", "Wait"},
     {"Self Assemble", "Wait"},                     {"Wait", "Connected Phototaxis"}};
-// Figure 2 plus our Avoid Obstacle -> Anti Phototaxis on danger of toppling (avoid_obstacle.hpp).
+// Figure 2 plus our Avoid Obstacle -> Anti Phototaxis on danger of toppling (avoid_obstacle.hpp)
+// and Wait -> Aggregate for a seed nobody joined that sees red (wait.hpp).
 std::set<std::pair<std::string, std::string>> figure2_with_additions() {
     auto edges = figure2;
     edges.insert({"Avoid Obstacle", "Anti Phototaxis"});
+    edges.insert({"Wait", "Aggregate"});
     return edges;
 }
 }  // namespace
@@ -79,9 +81,10 @@ TEST_CASE("connected coordination: Figure 9, Figure 2 with Connected Phototaxis 
     CHECK(edges.count({"Anti Phototaxis", "Connected Phototaxis"}) == 1);  // follower: the lead's blue wins
     CHECK(edges.count({"Rotate", "Connected Phototaxis"}) == 1);  // follower: the lead's blue wins
     CHECK(edges.count({"Avoid Obstacle", "Anti Phototaxis"}) == 1);
+    CHECK(edges.count({"Wait", "Aggregate"}) == 1);
     // + Wait -> Self Assemble (linear morphology), + follower Anti Phototaxis and Rotate ->
-    // Connected Phototaxis, + Avoid Obstacle -> Anti Phototaxis
-    CHECK(hsm::edge_count<M> == 9 + 2 + 4 + 4 + 1 + 2 + 1);
+    // Connected Phototaxis, + Avoid Obstacle -> Anti Phototaxis, + Wait -> Aggregate
+    CHECK(hsm::edge_count<M> == 9 + 2 + 4 + 4 + 1 + 2 + 1 + 1);
     std::string dot;
     hsm::write_dot<M>([&](const char* s) { dot += s; }, strategies::Coordination::title);
     CHECK(dot.find("label=\"Lead s-bot\"") != std::string::npos);

@@ -29,6 +29,7 @@ struct AssemblySeed {
     void enter(ControlContext& c, Control&) {
         entered_at = c.tick;
         c.memory.seeded = false;
+        c.memory.gave_up_assembly = false;
         c.memory.invitation = behaviours::GripInvitation{};
     }
 

@@ -78,6 +78,7 @@ struct SelfAssemble {
         if (c.seconds_since(entered_at) >= prm.self_assemble_give_up_time) {  // our addition (see above)
             behaviours::stop_tracks(c.command);
             c.memory.seeded = true;
+            c.memory.gave_up_assembly = true;
             ctl.template transit<Wait<X>>();
             return;
         }

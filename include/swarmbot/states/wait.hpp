@@ -22,6 +22,15 @@ namespace swarmbot {
 // other; the held s-bot sees both and lights green the LEDs facing the second, blue the others
 // (behaviours::note_grips): an s-bot that reads that request (release_requested) for two
 // ticks running lets go in the same way.
+//
+// Our addition, Wait -> Aggregate: a seed whose timeout expired with nobody gripping it, alone
+// (ControlContext::alone) for a second, that sees a red s-bot goes back to Aggregate and
+// assembles to it. That red is a second seed it could not see within its 3 s (an s-bot stood
+// between them) or a swarm-bot assembled to one; the seed text sends a seed that sees such red
+// back to Aggregate ("this prevents multiple seeding"), and without this the seed left alone
+// went on through the connected states as a swarm-bot of one and climbed the steep hill.
+// An s-bot that gave up Self Assemble (Memory::gave_up_assembly) does not: it gave up on
+// that red, and going back would keep the others waiting for its green again.
 template <class X>
 struct Wait {
     static constexpr const char* name = "Wait";
@@ -53,6 +62,12 @@ struct Wait {
         behaviours::invite_grips(c.command, X::morphology, p, c.memory.invitation, c.params, c.tick, signal_grip);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
+        c.note_ring_contact();
+        if (c.memory.seeded && !c.memory.gave_up_assembly && c.alone() && p.red.seen) {
+            c.memory.seeded = false;
+            ctl.template transit<Aggregate<X>>();
+            return;
+        }
         bool settled = true;
         if constexpr (X::morphology == behaviours::Morphology::linear) {
             shared_ticks = (p.gripper.connected && p.gripped_ring_shared_left) ? shared_ticks + 1 : 0;
