@@ -3,6 +3,8 @@
 // "Seed" marks values given by the study's controller text; the others are our documented
 // modelling choices (the study says its speeds and durations "were chosen by trial and error").
 
+#include <cmath>
+
 #include "swarmbot/angles.hpp"
 
 namespace swarmbot {
@@ -169,6 +171,22 @@ struct Parameters {
     // angle 0 315 / 319 / 319 / 317. Backing off and trying again after 15 or 30 s (what the
     // real s-bots' evolved controllers did) added nothing: 440 / 440 and 443 / 440.
     float self_assemble_give_up_time = 120.0f;  // s
+    // Our addition (self_assemble.hpp): an s-bot whose perceptron has driven it forward against
+    // something ahead (proximity) for this long without a grip backs off for
+    // self_assemble_back_off_time and turns on the spot for self_assemble_turn_time (about 160
+    // deg at the Self Assemble speed), in a random direction, then follows its perceptron again.
+    // Found in the mock: a third s-bot pressed into the angle between a seed and the s-bot that
+    // gripped it (both dark there: the seed is gripped, the follower invites at its rear only),
+    // its perceptron's inputs fixed and so its outputs, and pushed the waiting pair across the
+    // arena until the give-up above, or onto the slope. Swept over 500 paired trials in eight
+    // cells (the 30 deg hill at angles 0 / 20 / 45 / 60 / 80, at 60 also accelerometer 5 deg and
+    // camera 10% + accelerometer 2 deg), trials won / lost against none, and success at 60:
+    // 3 s 199 / 79, 93.0%; 4 s 166 / 62, 93.2%; 5 s 144 / 33, 92.6%; 8 s 122 / 15, 93.4% (none:
+    // 89.0%). Success hardly depends on the time; a longer one interrupts fewer approaches that
+    // would have gripped, and at 5 s the noisy cells gain most.
+    float self_assemble_stuck_time = 5.0f;      // s
+    float self_assemble_back_off_time = 1.0f;   // s
+    float self_assemble_turn_time = 1.5f;       // s
 
     // ---- Connected coordination (seed: 20 degree tolerance) ----
     float orientation_tolerance = deg_to_rad(20.0f);
@@ -201,5 +219,8 @@ struct Parameters {
     // (follower.hpp, FollowerRotate: one tick of missed green blobs is not an instruction).
     int advance_confirm_ticks = 3;
 };
+
+// A duration in control ticks (rounded to the nearest tick).
+inline int ticks_of(float seconds, const Parameters& prm) { return static_cast<int>(std::lround(seconds / prm.control_period)); }
 
 }  // namespace swarmbot

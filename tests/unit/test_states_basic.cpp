@@ -338,6 +338,49 @@ TEST_CASE("Self Assemble: o3 > 0.5 and grasping requirements met -> close, conne
     CHECK(h.in<Wait<B>>());
 }
 
+TEST_CASE("Self Assemble, our addition: pressed forward against something without a grip, it backs off and turns") {
+    StateHarness<B> h;
+    h.start_in<SelfAssemble<B>>();
+    h.machine.state<SelfAssemble<B>>().weights = &forward_and_grip;  // drives straight ahead
+    h.percepts = light_ahead();
+    obstacle_at(h.percepts, 0);  // pressed against something; nothing between the jaws: no grip
+    const int stuck = ticks_of(h.params.self_assemble_stuck_time, h.params);
+    const int back = ticks_of(h.params.self_assemble_back_off_time, h.params);
+    const int turn = ticks_of(h.params.self_assemble_turn_time, h.params);
+    REQUIRE(stuck > 2);
+    SECTION("after the stuck time: back off, turn on the spot, then the perceptron again") {
+        h.step(stuck);
+        CHECK(h.command.left_track_speed > 0.0f);  // the perceptron, up to the tick that sets it off
+        for (int i = 0; i < back; ++i) {
+            h.step();
+            REQUIRE(h.command.left_track_speed < 0.0f);
+            REQUIRE(h.command.right_track_speed == h.command.left_track_speed);
+        }
+        for (int i = 0; i < turn; ++i) {
+            h.step();
+            REQUIRE(h.command.left_track_speed != 0.0f);
+            REQUIRE(h.command.right_track_speed == -h.command.left_track_speed);
+        }
+        h.step();
+        CHECK(h.command.left_track_speed > 0.0f);
+        CHECK(h.command.right_track_speed == h.command.left_track_speed);
+        CHECK(h.in<SelfAssemble<B>>());
+    }
+    SECTION("contact lost for a tick: the time starts again") {
+        h.step(stuck - 1);
+        h.percepts.obstacle = false;
+        h.percepts.proximity_over[0] = false;
+        h.step();
+        obstacle_at(h.percepts, 0);
+        for (int i = 0; i < stuck; ++i) {
+            h.step();
+            REQUIRE(h.command.left_track_speed > 0.0f);
+        }
+        h.step();
+        CHECK(h.command.left_track_speed < 0.0f);
+    }
+}
+
 TEST_CASE("Self Assemble: in danger of toppling it drives downhill and does not grip (our addition)") {
     StateHarness<B> h;
     start_in_reach_of_red(h);

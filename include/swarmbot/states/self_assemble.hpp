@@ -26,6 +26,9 @@ inline bool grasping_requirements_met(const Percepts& p, const Parameters& prm) 
 // round a swarm-bot that waits at the foot of a hill climbs onto the slope and topples (mock,
 // connected coordination, 30 deg hill, 200 trials: 7 such topples at angle 60 and 17 at angle 80;
 // with the check 1 and 1, success 79.5 -> 82% and 72.5 -> 76%; basic unchanged within a trial).
+// Our addition, unsticking: pressed forward against something ahead for
+// Parameters::self_assemble_stuck_time without a grip, it backs off, turns on the spot (a random
+// direction) and then follows its perceptron again (see Parameters).
 // Our addition, recovery: no grip after Parameters::self_assemble_give_up_time -> Wait, as a
 // seed whose timeout expired (Memory::seeded). The seed text gives Self Assemble no way out but
 // a grip, and a pinned or blocked s-bot then keeps every s-bot that sees its green in Wait for
@@ -40,12 +43,17 @@ struct SelfAssemble {
     std::uint64_t entered_at = 0;
     static constexpr int long_ago = 1 << 20;  // ticks_since_red_beside before any was seen
     int ticks_since_red_beside = long_ago;
+    int pressing_ticks = 0;      // ticks running driven forward with something ahead
+    int back_off_ticks = 0;      // > 0 while backing off and turning (unsticking)
+    float turn_direction = 1.0f;  // +1 anti-clockwise, -1 clockwise
     const PerceptronWeights* weights = X::assembly_weights;  // the strategy's; evolution swaps candidates in
 
     template <class Control>
     void enter(ControlContext& c, Control&) {
         closing_ticks = -1;
         ticks_since_red_beside = long_ago;
+        pressing_ticks = 0;
+        back_off_ticks = 0;
         entered_at = c.tick;
         c.command.gripper = GripperCommand::open;
         c.memory.invitation = behaviours::GripInvitation{};
@@ -82,6 +90,14 @@ struct SelfAssemble {
             ctl.template transit<Wait<X>>();
             return;
         }
+        const float speed = prm.max_track_speed * prm.self_assemble_speed_fraction;
+        if (back_off_ticks > 0) {  // our addition: unsticking (see above)
+            --back_off_ticks;
+            const bool turning = back_off_ticks < ticks_of(prm.self_assemble_turn_time, prm);
+            c.command.left_track_speed = turning ? -turn_direction * speed : -speed;
+            c.command.right_track_speed = turning ? turn_direction * speed : -speed;
+            return;
+        }
         const PerceptronOutput out = evaluate(*weights, perceptron_input(p));
         ticks_since_red_beside = p.red_beside ? 0 : ticks_since_red_beside + 1;
         const bool branch = X::morphology == behaviours::Morphology::linear && ticks_since_red_beside < prm.branch_memory_ticks;
@@ -91,7 +107,13 @@ struct SelfAssemble {
             closing_ticks = 0;
             return;
         }
-        const float speed = prm.max_track_speed * prm.self_assemble_speed_fraction;
+        const bool pressing = out.o1 + out.o2 > 0.0f && p.obstacle_towards(0.0f, prm.path_half_width);
+        pressing_ticks = pressing ? pressing_ticks + 1 : 0;
+        if (pressing_ticks >= ticks_of(prm.self_assemble_stuck_time, prm)) {
+            pressing_ticks = 0;
+            back_off_ticks = ticks_of(prm.self_assemble_back_off_time, prm) + ticks_of(prm.self_assemble_turn_time, prm);
+            turn_direction = c.rng.uniform() < 0.5f ? -1.0f : 1.0f;
+        }
         c.command.left_track_speed = behaviours::clamp_speed(out.o1 * speed, prm);
         c.command.right_track_speed = behaviours::clamp_speed(out.o2 * speed, prm);
     }
