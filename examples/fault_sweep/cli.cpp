@@ -127,7 +127,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
     auto text = [&](const char* flag, std::string& target, const char* type, const char* help) {
         return app.add_option(flag, target, std::string(help) + " (" + accepts(flag) + ")")->type_name(type);
     };
-    CLI::Option* o_trials = text("--trials", v.trials, "N", "trials per strategy and cell; default 50");
+    CLI::Option* o_trials = text("--trials", v.trials, "N", "trials per strategy and cell; default 200");
     CLI::Option* o_seed = text("--seed", v.seed, "S", "base seed: trial i uses S + i; default 1");
     CLI::Option* o_jobs = text("--jobs", v.jobs, "N", "trials run in parallel; default the number of cores");
     CLI::Option* o_strategy = text("--strategy", v.strategy, "NAME", "strategies to sweep; default all");

@@ -13,7 +13,11 @@
 
 namespace swarmbot::fault_sweep {
 
-inline constexpr std::size_t default_trials_per_cell = 50;
+// 200, not the minimum of 50: at 50 trials the 95% interval of a cell near 80% spans
+// about 22 points (65-87% for 39 of 50), so the default run could not tell the 80% goal met or
+// missed; at 200 it spans about 11. The whole default sweep (4,400 trials) takes about 8 s on 2
+// cores.
+inline constexpr std::size_t default_trials_per_cell = 200;
 
 struct SweepConfig {
     std::vector<ex::StrategyId> strategies{ex::StrategyId::basic, ex::StrategyId::coordination};

@@ -25,11 +25,11 @@ Cli parse_ok(const std::vector<std::string>& args) {
 
 }  // namespace
 
-TEST_CASE("fault_sweep cli: no arguments sweeps basic and coordination, 50 trials per cell, seed 1, all cores") {
+TEST_CASE("fault_sweep cli: no arguments sweeps basic and coordination, 200 trials per cell, seed 1, all cores") {
     const Cli c = parse_ok({});
     CHECK(c.mode == Mode::sweep);
     CHECK(c.sweep.strategies == std::vector<ex::StrategyId>{ex::StrategyId::basic, ex::StrategyId::coordination});
-    CHECK(c.sweep.trials_per_cell == 50);
+    CHECK(c.sweep.trials_per_cell == 200);
     CHECK(c.sweep.seed == 1);
     const unsigned cores = std::thread::hardware_concurrency();
     CHECK(c.jobs == (cores == 0 ? 1u : cores));
