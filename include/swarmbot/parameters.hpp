@@ -178,9 +178,10 @@ struct Parameters {
     // Found in the mock: a third s-bot pressed into the angle between a seed and the s-bot that
     // gripped it (both dark there: the seed is gripped, the follower invites at its rear only),
     // its perceptron's inputs fixed and so its outputs, and pushed the waiting pair across the
-    // arena until the give-up above, or onto the slope. Swept over 500 paired trials in eight
-    // cells (the 30 deg hill at angles 0 / 20 / 45 / 60 / 80, at 60 also accelerometer 5 deg and
-    // camera 10% + accelerometer 2 deg), trials won / lost against none, and success at 60:
+    // arena until the give-up above, or onto the slope. Swept over 500 paired trials per cell
+    // (basic, preemptive and coordination on the 30 deg hill at angles 0 / 20 / 45 / 60 / 80,
+    // coordination at 60 also with accelerometer 5 deg and with camera 10% + accelerometer 2 deg,
+    // and the 10 deg hill), trials won / lost against none, and coordination's success at 60:
     // 3 s 199 / 79, 93.0%; 4 s 166 / 62, 93.2%; 5 s 144 / 33, 92.6%; 8 s 122 / 15, 93.4% (none:
     // 89.0%). Success hardly depends on the time; a longer one interrupts fewer approaches that
     // would have gripped, and at 5 s the noisy cells gain most.
