@@ -183,7 +183,7 @@ struct TrackSteering {
         const bool continuing = steered && tick == last_tick + 1 &&
                                 std::fabs(wrap_angle(bearing - goal)) <= prm.connected_new_motion_jump;
         if (!continuing) {
-            hold_until = tick + static_cast<std::uint64_t>(std::lround(prm.connected_start_hold / prm.control_period));
+            hold_until = tick + static_cast<std::uint64_t>(ticks_of(prm.connected_start_hold, prm));
         }
         steered = true;
         goal = bearing;

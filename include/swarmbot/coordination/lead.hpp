@@ -245,7 +245,7 @@ struct LeadRotate {
         last_error = coordination::lead_rotation_error(p, c.memory);
         if (std::fabs(last_error) <= prm.rotate_stop_tolerance) {
             const float wait = prm.connected_start_hold + prm.lead_advance_delay;
-            c.memory.lead_drive_after = c.tick + static_cast<std::uint64_t>(std::lround(wait / prm.control_period));
+            c.memory.lead_drive_after = c.tick + static_cast<std::uint64_t>(ticks_of(wait, prm));
             ctl.template transit<LeadResponsivePhototaxis<X>>();
             return;
         }

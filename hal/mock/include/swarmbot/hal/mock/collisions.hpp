@@ -8,8 +8,8 @@
 // s-bot pushing a swarm-bot of two moves it a third as far as a lone one; before, every body
 // took half, and a lone s-bot pushed a waiting swarm-bot of any size as easily as a lone
 // s-bot), all of it by the movable one when the other has toppled (toppled bodies are fixed);
-// a push that would cross a wall stops at the wall and the other body takes the rest. A push translates the whole body, never rotates it, so swarm-bots stay
-// exactly rigid. Then each body is translated back inside the walls. These two passes are
+// a push that would cross a wall stops at the wall and the other body takes the rest. A push
+// translates the whole body, never rotates it, so swarm-bots stay exactly rigid. Then each body is translated back inside the walls. These two passes are
 // repeated sim.collision_iterations times (Gauss-Seidel style: each push is applied at once, so
 // a later pair sees it) until no pair overlapped by more than sim.collision_tolerance, at most
 // sim.collision_iterations times. Robots of one swarm-bot never collide with each other.
