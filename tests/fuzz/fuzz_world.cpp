@@ -133,7 +133,8 @@ WorldParams read_params(Reader& in) {
     p.seed = in.integer(p.seed);
     p.place_robots = in.flag(p.place_robots);
     p.placement_clearance = in.real(p.placement_clearance);
-    s.gripper_jaw_speed = in.real(s.gripper_jaw_speed);  // last: older corpus inputs keep their meaning
+    s.gripper_jaw_speed = in.real(s.gripper_jaw_speed);  // appended: older corpus inputs keep their meaning
+    s.connected_drive_efficiency = in.real(s.connected_drive_efficiency);  // appended last, likewise
     return p;
 }
 

@@ -70,7 +70,7 @@ FIELDS = ["arena_length", "arena_width", "start_zone.centre.x", "start_zone.cent
           "sim.collision_iterations", "sim.collision_tolerance", "faults.camera_miss_probability",
           "faults.proximity_noise", "faults.accelerometer_noise_deg", "faults.gripper_failure_probability",
           "faults.frozen_robot", "robots", "seed", "place_robots", "placement_clearance",
-          "sbot.gripper_jaw_speed"]
+          "sbot.gripper_jaw_speed", "sbot.connected_drive_efficiency"]
 BOOLS = {"sbot.camera_self_occlusion": False, "place_robots": True}
 INTEGERS = {"sim.substeps", "sim.collision_iterations", "faults.frozen_robot", "robots", "seed"}
 

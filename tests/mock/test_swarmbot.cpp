@@ -7,9 +7,14 @@
 using namespace mock_test;
 
 namespace {
+// What a swarm-bot member's tracks achieve of their command (parameters.hpp).
+const double efficiency = WorldParams{}.sbot.connected_drive_efficiency;
+
 // A line of `n` robots along +x, each gripping the one in front (robot 0 at the front).
-World line(std::size_t n, double heading = 0.0) {
-    World w = make_world(bare_params(n));
+World line(std::size_t n, double heading = 0.0, double drive_efficiency = efficiency) {
+    WorldParams p = bare_params(n);
+    p.sbot.connected_drive_efficiency = drive_efficiency;
+    World w = make_world(p);
     REQUIRE_FALSE(w.set_pose(0, 1.5, 1.0, heading, 0.0).has_value());
     for (std::size_t i = 1; i < n; ++i) {
         REQUIRE_FALSE(w.set_pose(i, 0.3 + 0.2 * static_cast<double>(i), 0.3, heading, 0.0).has_value());
@@ -27,7 +32,28 @@ TEST_CASE("members pulling the same way move the swarm-bot as one", "[mock][swar
         w.step();
     }
     for (std::size_t i = 0; i < 3; ++i) CHECK(w.robot(i).heading == Approx(0.0).margin(1e-12));
-    CHECK(w.robot(0).x - x0 == Approx(0.1));
+    CHECK(w.robot(0).x - x0 == Approx(0.1 * efficiency));
+}
+
+TEST_CASE("a swarm-bot member's tracks achieve connected_drive_efficiency of their command", "[mock][swarmbot]") {
+    REQUIRE(efficiency < 1.0);
+    for (const double e : {efficiency, 1.0, 0.5}) {
+        World w = line(3, 0.0, e);
+        // A lone s-bot beside the line, driven the same way, achieves the whole command.
+        REQUIRE_FALSE(w.release(2).has_value());
+        REQUIRE_FALSE(w.set_pose(2, 1.0, 1.6, 0.0, 0.0).has_value());
+        const double line_x0 = w.robot(0).x, lone_x0 = w.robot(2).x;
+        for (int t = 0; t < 10; ++t) {
+            for (std::size_t i = 0; i < 3; ++i) drive(w, i, 0.1, 0.1);
+            w.step();
+        }
+        CHECK(w.robot(0).x - line_x0 == Approx(0.1 * e));
+        CHECK(w.robot(2).x - lone_x0 == Approx(0.1));
+        // The track sensors measure what the tracks achieve.
+        CHECK(read(w, 0).left_track_speed == Approx(0.1 * e).epsilon(0.01));
+        CHECK(read(w, 1).right_track_speed == Approx(0.1 * e).epsilon(0.01));
+        CHECK(read(w, 2).left_track_speed == Approx(0.1).epsilon(0.01));
+    }
 }
 
 TEST_CASE("the twist is the least-squares fit of the members' demands", "[mock][swarmbot]") {
@@ -38,7 +64,7 @@ TEST_CASE("the twist is the least-squares fit of the members' demands", "[mock][
     drive(w, 1, 0.0, 0.0);
     const double x0 = w.robot(0).x;
     w.step();
-    CHECK(w.robot(0).x - x0 == Approx(0.005));
+    CHECK(w.robot(0).x - x0 == Approx(0.005 * efficiency));
     CHECK(w.robot(0).heading == Approx(0.0).margin(1e-12));
     // Opposite pulls along the line cancel.
     drive(w, 0, 0.1, 0.1);

@@ -74,6 +74,11 @@ TEST_CASE("invalid sizes, angles, NaN and out-of-range values are rejected by na
     CHECK(with([](WorldParams& p) { p.sbot.aperture_gripped = not_a_number; }) == "sbot.aperture_gripped");
     CHECK(with([](WorldParams& p) { p.sbot.gripper_jaw_speed = 0.0; }) == "sbot.gripper_jaw_speed");
     CHECK(with([](WorldParams& p) { p.sbot.gripper_jaw_speed = not_a_number; }) == "sbot.gripper_jaw_speed");
+    CHECK(with([](WorldParams& p) { p.sbot.connected_drive_efficiency = 0.0; }) == "sbot.connected_drive_efficiency");
+    CHECK(with([](WorldParams& p) { p.sbot.connected_drive_efficiency = 1.01; }) == "sbot.connected_drive_efficiency");
+    CHECK(with([](WorldParams& p) { p.sbot.connected_drive_efficiency = not_a_number; }) ==
+          "sbot.connected_drive_efficiency");
+    CHECK(with([](WorldParams& p) { p.sbot.connected_drive_efficiency = 1.0; }).empty());
     CHECK(with([](WorldParams& p) { p.sim.substeps = 0; }) == "sim.substeps");
     CHECK(with([](WorldParams& p) { p.faults.camera_miss_probability = 1.5; }) == "faults.camera_miss_probability");
     CHECK(with([](WorldParams& p) { p.faults.gripper_failure_probability = -0.1; }) == "faults.gripper_failure_probability");

@@ -61,10 +61,11 @@ inline void rebuild_bodies(WorldState& w) {
 }
 
 // Track speeds a robot achieves this substep: its command saturated at max_track_speed, scaled
-// by the uphill rule (parameters.hpp, stall_angle_deg); zero when toppled or frozen. A swarm-bot
-// member's demand in fit_twist uses the rule's parts instead: only its uphill component is cut.
+// by connected_drive_efficiency while it belongs to a swarm-bot and by the uphill rule
+// (parameters.hpp, stall_angle_deg); zero when toppled or frozen. A swarm-bot member's demand in
+// fit_twist uses the rule's parts instead: only its uphill component is cut.
 struct TrackDrive {
-    double commanded_left = 0.0;   // m/s, the command saturated (before the uphill rule)
+    double commanded_left = 0.0;   // m/s, the command saturated, times the efficiency (before the uphill rule)
     double commanded_right = 0.0;
     double turret = 0.0;           // rad/s, tracks relative to turret
     double uphill = 1.0;           // the uphill rule's factor
@@ -94,8 +95,10 @@ inline TrackDrive track_drive(const WorldState& w, std::size_t i) {
     const SbotParams& s = w.params.sbot;
     const ActuatorCommands& c = w.commands[i];
     TrackDrive d;
-    d.commanded_left = saturate(c.left_track_speed, s.max_track_speed);
-    d.commanded_right = saturate(c.right_track_speed, s.max_track_speed);
+    // A swarm-bot member's motors are loaded by the others (parameters.hpp).
+    const double efficiency = w.body_size(w.body_of[i]) > 1 ? s.connected_drive_efficiency : 1.0;
+    d.commanded_left = saturate(c.left_track_speed, s.max_track_speed) * efficiency;
+    d.commanded_right = saturate(c.right_track_speed, s.max_track_speed) * efficiency;
     d.turret = saturate(c.turret_rotation_speed, s.max_turret_rotation_speed);
     const double v = 0.5 * (d.commanded_left + d.commanded_right);
     if (v != 0.0 && w.terrain.hill_count() > 0) {

@@ -89,6 +89,8 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
     if (!(finite(s.aperture_gripped) && s.aperture_gripped >= 0.0 && s.aperture_gripped <= 1.0))
         return WorldError{"sbot.aperture_gripped", aperture_range};
     if (!positive(s.gripper_jaw_speed)) return WorldError{"sbot.gripper_jaw_speed", positive_finite};
+    if (!(finite(s.connected_drive_efficiency) && s.connected_drive_efficiency > 0.0 && s.connected_drive_efficiency <= 1.0))
+        return WorldError{"sbot.connected_drive_efficiency", "must be in (0, 1]"};
     if (!positive(s.camera_range)) return WorldError{"sbot.camera_range", positive_finite};
     if (s.camera_range > 10.0) return WorldError{"sbot.camera_range", "must be at most 10 m (spatial grid cell size)"};
     if (!inside_open(s.proximity_half_angle_deg, 0.0, 90.0))
