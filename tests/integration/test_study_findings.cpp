@@ -1,7 +1,7 @@
 // The study's qualitative findings on the default matrix (4 strategies x 4 scenarios x 20
-// trials x 3 s-bots, the same run `hill_crossing` makes with no flags). Only the findings the
-// model currently reproduces are asserted here; the README's results table lists all of them,
-// with the ones not reproduced yet and why.
+// trials x 3 s-bots, the same run `hill_crossing` makes with no flags): every row of the
+// README's findings table. Two rows sit exactly on their bound in these 20 trials (basic and
+// preemptive on the oblique hill, 10 of 20), so a change that moves one trial there fails here.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -47,6 +47,15 @@ TEST_CASE("findings: on flat ground basic is as fast as independent (within 10%)
     REQUIRE(independent.median_time_s);
     CHECK(*basic.median_time_s <= 1.10 * *independent.median_time_s);
     CHECK(basic.assembly_rate == 0.0);
+}
+
+TEST_CASE("findings: on flat ground preemptive is at least 20% slower than independent: it always pays for assembly") {
+    const CellSummary& preemptive = cell(StrategyId::preemptive, flat);
+    const CellSummary& independent = cell(StrategyId::independent, flat);
+    REQUIRE(preemptive.median_time_s);
+    REQUIRE(independent.median_time_s);
+    CHECK(*preemptive.median_time_s >= 1.20 * *independent.median_time_s);
+    CHECK(preemptive.assembly_rate == 1.0);
 }
 
 TEST_CASE("findings: a lone s-bot crosses the 10 deg hill") {
