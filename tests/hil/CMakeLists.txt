@@ -48,7 +48,8 @@ if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
 endif()
 
 # HIL memory check (label hil): HIL 3 again (one trial, connected coordination: the largest
-# machine; about 90 s, as memcheck in user-mode Linux takes some 250 ms per tick), every firmware
+# machine; memcheck in user-mode Linux takes some 130-250 ms per tick, so the trial is the first
+# of seeds 1-20 that ends within 450 ticks: seed 11, 410 ticks, about 55 s), every firmware
 # process and the board emulator run
 # under Valgrind memcheck (invalid reads and writes, uses of uninitialised values, and leaks,
 # definite and indirect), each exiting with status 99 on any error, which HIL 3 checks (every
@@ -70,7 +71,7 @@ if(SWARMBOT_VALGRIND AND TARGET sbot_firmware AND TARGET sbot_board_emulator AND
                    env SWARMBOT_FIRMWARE=${memcheck_dir}/sbot_firmware SWARMBOT_EMULATOR=${memcheck_dir}/sbot_board_emulator
                        SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing>
                        SWARMBOT_HIL3_STRATEGIES=coordination SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
-                       SWARMBOT_HIL3_MAX_TICKS=600
+                       SWARMBOT_HIL3_MAX_TICKS=450
                    $<TARGET_FILE:hil_emulator> "HIL 3*")
   set_tests_properties(hil_memcheck PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 540 RESOURCE_LOCK swarmbot_vcan)
 endif()

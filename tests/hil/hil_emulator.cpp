@@ -182,8 +182,11 @@ void compare_trial(const std::string& strategy) {
     const std::vector<pid_t> fw = start_firmware(firmware, strategy, seed, 5000, fw_log);
     std::vector<std::string> em = {emulator, "--can", "vcan0,vcan1,vcan2", "--lockstep", "--strategy", strategy, "--json", over_can};
     em.insert(em.end(), world.begin(), world.end());
+    // The emulator's deadline grows with the trial: under Valgrind memcheck (hil_memcheck) a
+    // tick takes up to about 250 ms in user-mode Linux on a loaded 2-core machine.
+    const int emulator_wait_ms = std::max(100000, max_ticks * 300);
     const long t0 = now_ms();
-    const int rc = wait_exit(spawn(em, emu_log), 100000);
+    const int rc = wait_exit(spawn(em, emu_log), emulator_wait_ms);
     const long wall_ms = now_ms() - t0;
     stop_firmware(fw);
     INFO("emulator log:\n" << slurp(emu_log) << "firmware log:\n" << slurp(fw_log));
