@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "process.hpp"
+#include "usage_error.hpp"
 
 namespace {
 const std::string exe = BENCH_MODEL_PARAMETER_EXE;
@@ -38,14 +39,5 @@ TEST_CASE("bench_model_parameter cli: each bad argument exits 2 with one line na
         {{"--parameter", efficiency, "--jobs", "0"}, "--jobs"},
         {{"--parameter", efficiency, "--bogus"}, "--bogus"},
     };
-    for (const auto& [args, named] : cases) {
-        std::string shown;
-        for (const std::string& a : args) shown += "[" + a + "] ";
-        INFO(shown);
-        const hc_test::Run r = hc_test::run(exe, args);
-        CHECK(r.status == 2);
-        CHECK(hc_test::count_lines(r.err) == 1);
-        CHECK(r.err.find(named) != std::string::npos);
-        CHECK(r.out.empty());
-    }
+    for (const auto& [args, named] : cases) hc_test::check_usage_error(exe, "bench_model_parameter", args, named);
 }

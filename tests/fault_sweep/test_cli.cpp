@@ -9,6 +9,7 @@
 
 #include "cli.hpp"
 #include "process.hpp"
+#include "usage_error.hpp"
 
 using namespace swarmbot::fault_sweep;
 
@@ -92,16 +93,6 @@ TEST_CASE("fault_sweep cli: each bad argument exits 2 with one line naming it, a
         {{"--bogus"}, "--bogus"},
         {{"--trials", "2", "stray"}, "stray"},
     };
-    for (const auto& [args, named] : cases) {
-        std::string shown;
-        for (const std::string& a : args) shown += "[" + a + "] ";
-        INFO(shown);
-        const hc_test::Run r = hc_test::run(exe, args);
-        CHECK(r.status == 2);
-        CHECK(hc_test::count_lines(r.err) == 1);
-        CHECK(r.err.rfind("fault_sweep: ", 0) == 0);
-        CHECK(r.err.find(named) != std::string::npos);
-        CHECK(r.out.empty());
-    }
+    for (const auto& [args, named] : cases) hc_test::check_usage_error(exe, "fault_sweep", args, named);
     CHECK(dir.entries().empty());
 }
