@@ -39,7 +39,8 @@ TEST_CASE("a swarm-bot member's tracks achieve connected_drive_efficiency of the
     REQUIRE(efficiency < 1.0);
     for (const double e : {efficiency, 1.0, 0.5}) {
         World w = line(3, 0.0, e);
-        // A lone s-bot beside the line, driven the same way, achieves the whole command.
+        // Robot 2 lets go of the pair 0-1 and drives beside it, alone: it achieves the whole
+        // command, the pair's members only the share.
         REQUIRE_FALSE(w.release(2).has_value());
         REQUIRE_FALSE(w.set_pose(2, 1.0, 1.6, 0.0, 0.0).has_value());
         const double line_x0 = w.robot(0).x, lone_x0 = w.robot(2).x;

@@ -116,8 +116,8 @@ struct SbotParams {
     // matrix does not use (100001-101000) that cost is 19.9% at 1.0, 24.2% at 0.95 and 29.6%
     // at 0.9, and the 20-trial matrix's median strayed 4 points from the 1,000-trial figure at
     // 1.0 (seeds 1-20 read 15.8%, seeds 1-1,000 19.8%). We take 0.9, the largest value in steps
-    // of 0.05 that clears the bound by twice that stray. The hill's success rates move by at most 1.5 points between
-    // 1.0 and 0.9 (README, "A swarm-bot drives slower").
+    // of 0.05 that clears the bound by twice that stray. The hill's success rates move by at
+    // most 1.6 points between 1.0 and 0.9 (README, "A swarm-bot drives slower").
     double connected_drive_efficiency = 0.9;
     double camera_range = 0.5;      // m, observer centre to LED (DESIGN.md: about 50 cm)
     // Modelling choice: LEDs on the far side of another robot's own ring are seen too (the spec
