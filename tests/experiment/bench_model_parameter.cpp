@@ -10,16 +10,18 @@
 // coordination on the 30 deg hill met straight on and at angle 60. Trial i has seed S + i, as in
 // hill_crossing (default S = 1, the default matrix's seeds), so the default value's figures are
 // hill_crossing's; another S gives seeds the matrix does not use.
-#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "swarmbot/experiment/experiment.hpp"
+#include "swarmbot/experiment/scenario_flags.hpp"
 
 namespace {
 
@@ -31,14 +33,12 @@ namespace mock = swarmbot::mock;
     std::exit(2);
 }
 
-unsigned long long parse_unsigned(const char* flag, const char* text, unsigned long long min, unsigned long long max) {
+// A whole number in [min, max] (the experiment's own flag parser reads it).
+std::uint64_t parse_unsigned(const char* flag, const char* text, std::uint64_t min, std::uint64_t max) {
     if (text == nullptr) usage_error(flag, "needs a value", "");
-    if (*text < '0' || *text > '9') usage_error(flag, "takes a whole number", text);
-    char* end = nullptr;
-    errno = 0;
-    const unsigned long long v = std::strtoull(text, &end, 10);
-    if (errno != 0 || *end != '\0' || v < min || v > max) usage_error(flag, "takes a whole number in range", text);
-    return v;
+    const std::optional<std::uint64_t> v = ex::parse_flag_integer(text, max);
+    if (!v || *v < min) usage_error(flag, "takes a whole number in range", text);
+    return *v;
 }
 
 // A parameter the bench can sweep: its SbotParams field and the values swept by default.
@@ -69,19 +69,16 @@ std::vector<double> parse_values(const Parameter& p, const char* text) {
     while (true) {
         const std::size_t comma = s.find(',', start);
         const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        char* end = nullptr;
-        errno = 0;
-        const double v = std::strtod(item.c_str(), &end);
-        if (item.empty() || errno != 0 || *end != '\0' || !std::isfinite(v))
-            usage_error("--values", "takes finite numbers separated by commas", text);
+        const std::optional<double> v = ex::parse_flag_number(item);
+        if (!v) usage_error("--values", "takes finite numbers separated by commas", text);
         mock::WorldParams w;
-        w.sbot.*p.field = v;
+        w.sbot.*p.field = *v;
         if (const auto error = mock::validate(w)) {
             std::fprintf(stderr, "bench_model_parameter: --values %s: %s %s, not '%s'\n", text, error->parameter,
                          error->reason, item.c_str());
             std::exit(2);
         }
-        out.push_back(v);
+        out.push_back(*v);
         if (comma == std::string::npos) break;
         start = comma + 1;
     }
