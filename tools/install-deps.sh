@@ -14,6 +14,8 @@ packages=(
   clang-14 libclang-rt-14-dev               # libFuzzer
   graphviz valgrind
   chromium                                  # renders hill_crossing --replay in a test
+  doxygen                                   # API reference (docs target, docs test)
+  slurm-wlm munge parallel                  # the sweep tests: a one-node Slurm cluster, GNU parallel
 )
 
 missing=()
