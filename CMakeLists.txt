@@ -35,6 +35,10 @@ target_include_directories(swarmbot_core INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(swarmbot_core INTERFACE cxx_std_20)
 target_link_libraries(swarmbot_core INTERFACE Eigen3::Eigen)
+include(SwarmbotVersion)  # swarmbot/version.hpp from this project's VERSION
+if(PROJECT_IS_TOP_LEVEL)
+  include(SwarmbotDocs)  # target `docs`: the API reference (Doxygen)
+endif()
 
 # ---- backends -------------------------------------------------------------------------------
 if(SWARMBOT_BUILD_MOCK AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/hal/mock/CMakeLists.txt")
@@ -42,6 +46,8 @@ if(SWARMBOT_BUILD_MOCK AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/hal/mock/CMakeLis
 endif()
 if(SWARMBOT_BUILD_SOCKETCAN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/hal/socketcan/CMakeLists.txt")
   add_subdirectory(hal/socketcan)
+  # The DBC's path under the name the installed package gives it too.
+  set(SWARMBOT_DBC_FILE "${SWARMBOT_SBOT_DBC}" CACHE INTERNAL "The s-bot CAN protocol's DBC")
 endif()
 
 # The experiment's logic runs on the mock.
@@ -55,6 +61,7 @@ if(SWARMBOT_BUILD_TESTS)
 endif()
 
 if(SWARMBOT_BUILD_EXAMPLES)
+  include(SwarmbotAtomic)  # swarmbot_atomic64: libatomic where 64-bit atomics need it (ARMv5TE)
   add_subdirectory(examples)
 endif()
 

@@ -6,4 +6,6 @@ set_target_properties(swarmbot_experiment PROPERTIES EXPORT_NAME experiment)
 target_include_directories(swarmbot_experiment INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(swarmbot_experiment INTERFACE swarmbot::core swarmbot::hal_mock)
+# The runner runs trials on threads.
+find_package(Threads REQUIRED)
+target_link_libraries(swarmbot_experiment INTERFACE swarmbot::core swarmbot::hal_mock Threads::Threads)

@@ -1,5 +1,6 @@
 # swarmbot's tests. Each folder registers its own tests with a CTest label:
-# unit, integration, hil, package, cross, fuzz, bench, soak (on demand, not in the default preset).
+# unit, integration, hil, package, cross, fuzz, bench, docs, cluster, soak and armel_tree (on demand,
+# not in the default preset).
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -20,7 +21,7 @@ function(swarmbot_catch_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${arg_LABEL})
 endfunction()
 
-foreach(dir IN ITEMS unit headers firmware mock socketcan experiment integration evolution hill_crossing fault_sweep package cross bench hil fuzz sanitizers)
+foreach(dir IN ITEMS unit headers firmware mock socketcan experiment integration evolution hill_crossing fault_sweep package cross bench hil fuzz sanitizers docs cluster)
   # Backend tests only when that backend is built.
   if(dir STREQUAL "mock" AND NOT TARGET swarmbot_hal_mock)
     continue()

@@ -31,3 +31,4 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 
 include(${CMAKE_CURRENT_LIST_DIR}/host-packages/host-packages.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/installed-prefix.cmake)

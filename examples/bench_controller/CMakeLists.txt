@@ -1,6 +1,6 @@
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(bench_controller bench_controller.cpp)
-target_link_libraries(bench_controller PRIVATE swarmbot::core CLI11::CLI11)
+target_link_libraries(bench_controller PRIVATE swarmbot::core CLI11::CLI11 swarmbot_atomic64)
 swarmbot_warnings(bench_controller)
 # The replaced global operator new/delete pair malloc and free on purpose.
 target_compile_options(bench_controller PRIVATE -Wno-mismatched-new-delete)

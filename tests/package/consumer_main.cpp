@@ -2,9 +2,15 @@
 // it includes the umbrella header, runs a Controller against its own HAL for a few ticks and
 // checks that the run is deterministic.
 #include <swarmbot/swarmbot.hpp>
+#include <swarmbot/version.hpp>
 
 #include <cstdint>
 #include <cstdio>
+#include <string_view>
+
+// One version: the generated header (from the CMake project's VERSION) and the umbrella's.
+static_assert(std::string_view(swarmbot::version) == swarmbot::version_string,
+              "swarmbot::version differs from the generated swarmbot/version.hpp");
 
 namespace {
 class ConsumerHal {
