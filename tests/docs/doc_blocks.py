@@ -2,15 +2,16 @@
 # SPDX-License-Identifier: MIT
 """Runs what the documentation says: the tests that take their files and commands from docs/.
 
-Usage: doc_blocks.py WORK MARKER [--replace OLD NEW]... MARKDOWN...
+Usage: doc_blocks.py WORK MARKER [--fresh] [--replace OLD NEW]... MARKDOWN...
 
-Empties WORK (a scratch folder), then, from the Markdown files, writes every fenced code block whose first line is `# file: NAME` or
-`// file: NAME` to WORK/NAME (a file given in two documents must be the same in both: the
-README's example is docs/embedding.md's), then runs, in WORK and in order, every `sh` block whose
-first line is `# MARKER: WHAT`, each with `sh -ex`, after replacing each OLD by its NEW (the
-docs' install prefix by the test's, say; each OLD must occur in some block, so that a changed
-doc cannot silently run with its own values). Fails on the first command that fails.
-Used by package.docs_consumer (MARKER `consumer test`) and the cluster tests.
+With --fresh, empties WORK (a scratch folder) first. From the Markdown files, writes every fenced
+code block whose first line (or second, after a `#!` line) is `# file: NAME` or `// file: NAME` to
+WORK/NAME (a file given in two documents must be the same in both: the README's example is
+docs/embedding.md's), then runs, in WORK and in order, every `sh` block whose first line is
+`# MARKER: WHAT`, each with `sh -ex`, after replacing each OLD by its NEW (the docs' install
+prefix by the test's, say; each OLD must occur in some block, so that a changed doc cannot
+silently run with its own values). Fails on the first command that fails.
+Used by package.docs_consumer (MARKER `consumer test`) and the cluster tests (docs/cluster.md).
 """
 import os
 import re
@@ -39,16 +40,19 @@ def blocks(path):
 
 
 def parse(argv):
-    """Returns (work, marker, [(old, new)], docs), or None for a bad command line."""
+    """Returns (work, marker, fresh, [(old, new)], docs), or None for a bad command line."""
     if len(argv) < 3:
         return None
-    work, marker, rest, replacements = argv[0], argv[1], argv[2:], []
-    while rest and rest[0] == '--replace':
+    work, marker, rest, replacements, fresh = argv[0], argv[1], argv[2:], [], False
+    while rest and rest[0] in ('--replace', '--fresh'):
+        if rest[0] == '--fresh':
+            fresh, rest = True, rest[1:]
+            continue
         if len(rest) < 3:
             return None
         replacements.append((rest[1], rest[2]))
         rest = rest[3:]
-    return (work, marker, replacements, rest) if rest else None
+    return (work, marker, fresh, replacements, rest) if rest else None
 
 
 def collect(docs, marker):
@@ -59,7 +63,8 @@ def collect(docs, marker):
         for lang, body in blocks(doc):
             if not body:
                 continue
-            file_mark, step_mark = FILE_MARK.match(body[0]), run_mark.match(body[0])
+            mark_line = body[1] if body[0].startswith('#!') and len(body) > 1 else body[0]
+            file_mark, step_mark = FILE_MARK.match(mark_line), run_mark.match(body[0])
             if file_mark:
                 name, text = file_mark.group(1), ''.join(body)
                 if name in files and files[name][1] != text:
@@ -73,9 +78,9 @@ def collect(docs, marker):
 def main(argv):
     parsed = parse(argv)
     if parsed is None:
-        sys.stderr.write('usage: doc_blocks.py WORK MARKER [--replace OLD NEW]... MARKDOWN...\n')
+        sys.stderr.write('usage: doc_blocks.py WORK MARKER [--fresh] [--replace OLD NEW]... MARKDOWN...\n')
         return 2
-    work, marker, replacements, docs = parsed
+    work, marker, fresh, replacements, docs = parsed
     found = collect(docs, marker)
     if isinstance(found, str):
         print(f'FAILED: {found}')
@@ -88,8 +93,9 @@ def main(argv):
         if not any(old in script for _, _, script in steps):
             print(f'FAILED: no `# {marker}:` block contains {old!r} any more (update the test)')
             return 1
-    shutil.rmtree(work, ignore_errors=True)
-    os.makedirs(work)
+    if fresh:
+        shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work, exist_ok=True)
     for name, (doc, text) in sorted(files.items()):
         path = os.path.join(work, name)
         os.makedirs(os.path.dirname(path), exist_ok=True)

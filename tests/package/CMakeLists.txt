@@ -75,7 +75,7 @@ if(SWARMBOT_INSTALL)
      AND TARGET swarmbot_hal_socketcan)
     add_test(NAME package.docs_consumer
              COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/docs/doc_blocks.py" "${work}/docs_consumer"
-                     "consumer test" --replace /opt/swarmbot "${prefix}"
+                     "consumer test" --fresh --replace /opt/swarmbot "${prefix}"
                      "${PROJECT_SOURCE_DIR}/docs/embedding.md" "${PROJECT_SOURCE_DIR}/README.md")
   else()
     add_test(NAME package.docs_consumer
