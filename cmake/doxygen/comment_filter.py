@@ -6,6 +6,7 @@ Prints the header given as the only argument with
   - the comment block at the top of the file (after `#pragma once`) as the file's description
     (`/// \\file`),
   - every other whole-line `//` comment as a `///` doc comment (it documents what follows),
+    except section rulers (`// ---- sensors ----`), which stay plain comments,
   - a `//` comment after a member declaration (`int x;  // ...`) as `///<` (documents that member),
 and, outside `code spans`, the characters Doxygen would read as commands or HTML escaped, since
 the comments are plain text. Line numbers are kept, so Doxygen's warnings point at the header.
@@ -41,6 +42,10 @@ def convert(lines):
             out.append('/// \\file\n')
             continue
         whole = WHOLE_LINE.match(line)
+        # Section rulers (`// ---- sensors ----`) head a group of declarations, they document none.
+        if whole and re.match(r'^(-{3,}|={3,})', whole.group(2)):
+            out.append(line)
+            continue
         if whole and not line.strip().startswith('// SPDX'):
             out.append(f'{whole.group(1)}/// {escape(whole.group(2))}\n')
             continue

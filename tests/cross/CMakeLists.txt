@@ -17,3 +17,11 @@ add_test(NAME cross.firmware_cortex_m4
           "${cross_dir}/firmware-cortex-m4" "${CMAKE_COMMAND}")
 set_tests_properties(cross.firmware_cortex_m4 PROPERTIES
   LABELS cross SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 600)
+
+# On demand (label armel_tree, excluded from the default and debug test presets): the whole tree
+# built with the `armel` configure preset. Run it with `ctest --test-dir build -L armel_tree`.
+add_test(NAME armel_tree.build
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/run_armel_tree.sh" "${PROJECT_SOURCE_DIR}"
+          "${cross_dir}/armel-tree" "${CMAKE_COMMAND}")
+set_tests_properties(armel_tree.build PROPERTIES
+  LABELS armel_tree SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 7200)

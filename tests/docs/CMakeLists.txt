@@ -5,6 +5,7 @@
 #   docs.links                     every relative link (file and #heading) in README.md,
 #                                  CONTRIBUTING.md, CHANGELOG.md and docs/ resolves
 #   docs.links_detects_broken      the checker finds both broken links of a fixture, and only those
+#   docs.index_complete            docs/index.md links every page of docs/
 #   docs.version_files             CITATION.cff and CHANGELOG.md carry the project's version
 find_program(SWARMBOT_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(doxygen_run sh "${CMAKE_CURRENT_SOURCE_DIR}/run_doxygen.sh" "${PROJECT_SOURCE_DIR}")
@@ -22,9 +23,12 @@ add_test(NAME docs.links_detects_broken
           "${CMAKE_CURRENT_SOURCE_DIR}/fixtures/broken_links.md")
 set_tests_properties(docs.links_detects_broken PROPERTIES PASS_REGULAR_EXPRESSION "1 files checked, 2 broken links")
 
+add_test(NAME docs.index_complete
+  COMMAND ${SWARMBOT_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/check_links.py" --index "${PROJECT_SOURCE_DIR}")
+
 add_test(NAME docs.version_files
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_version_files.cmake")
 
 set_tests_properties(docs.doxygen docs.doxygen_fails_on_warning docs.links docs.links_detects_broken
-  docs.version_files PROPERTIES LABELS docs TIMEOUT 120)
+  docs.index_complete docs.version_files PROPERTIES LABELS docs TIMEOUT 120)

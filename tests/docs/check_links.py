@@ -4,6 +4,7 @@
 
 Usage: check_links.py SOURCE_DIR            checks README.md, CONTRIBUTING.md, CHANGELOG.md, docs/**/*.md
        check_links.py --files FILE...       checks the given files
+       check_links.py --index SOURCE_DIR    checks that docs/index.md links every page of docs/
 A link [text](target) or ![alt](target) whose target is not a URL must name an existing file or
 folder relative to the linking file; a #fragment must be a heading of the target Markdown file
 (GitHub's anchors: lower case, punctuation dropped, spaces as hyphens). Links inside code blocks
@@ -83,7 +84,24 @@ def markdown_files(source):
     return [f for f in files if os.path.isfile(f)]
 
 
+def unlisted(source):
+    """Returns the Markdown pages of docs/ that docs/index.md does not link to."""
+    index = os.path.join(source, 'docs', 'index.md')
+    with open(index, encoding='utf-8') as f:
+        text = f.read()
+    linked = {os.path.normpath(os.path.join(os.path.dirname(index), m.group(1).partition('#')[0]))
+              for m in LINK.finditer(text)}
+    pages = [f for f in markdown_files(source) if os.sep + 'docs' + os.sep in f and f != index]
+    return [p for p in pages if os.path.normpath(p) not in linked]
+
+
 def main(argv):
+    if len(argv) == 2 and argv[0] == '--index':
+        missing = unlisted(argv[1])
+        for page in missing:
+            print(f'{page}: not listed in docs/index.md')
+        print(f'{len(missing)} pages missing from docs/index.md')
+        return 1 if missing else 0
     if len(argv) >= 2 and argv[0] == '--files':
         files = argv[1:]
     elif len(argv) == 1:

@@ -33,14 +33,18 @@
 
 namespace swarmbot::mock {
 
+// One robot's view of the mock world, as an SBotHAL (see the file comment).
 class MockHAL {
 public:
+    // Where the HAL is in configure -> activate -> deactivate.
     enum class Lifecycle : std::uint8_t { unconfigured, inactive, active };
 
     MockHAL() = default;
+    // The HAL of robot `index` of `world` (which must outlive it).
     MockHAL(WorldState* world, std::size_t index)
         : world_(world), index_(index), noise_(world->params.seed ^ (0xD1B54A32D192ED03ull * (index + 1))) {}
 
+    // Readies the HAL (inactive); not_configured without a world or while active.
     HalStatus configure() {
         if (world_ == nullptr) return remember(HalStatus::failed(HalError::not_configured));
         if (lifecycle_ == Lifecycle::active) return remember(HalStatus::failed(HalError::not_configured));
@@ -48,6 +52,7 @@ public:
         return remember(HalStatus::good());
     }
 
+    // Commands the safe state and starts the exchange.
     HalStatus activate() {
         if (lifecycle_ == Lifecycle::unconfigured) return remember(HalStatus::failed(HalError::not_configured));
         command_safe_state();
@@ -55,6 +60,7 @@ public:
         return remember(HalStatus::good());
     }
 
+    // Commands the safe state and stops the exchange.
     HalStatus deactivate() {
         if (lifecycle_ != Lifecycle::active) return remember(HalStatus::failed(HalError::not_active));
         command_safe_state();
@@ -62,6 +68,7 @@ public:
         return remember(HalStatus::good());
     }
 
+    // A fresh snapshot of the world as it is now (every age 0); not_active outside activate/deactivate.
     HalStatus read(SensorSnapshot& snapshot) {
         if (HalStatus s = check_active(); !s.ok()) return remember(s);
         WorldState& w = *world_;
@@ -83,6 +90,7 @@ public:
         return remember(HalStatus::good());
     }
 
+    // Stores the commands for the next World::step(); a non-finite speed is refused (safe state, device_error).
     HalStatus write(const ActuatorCommands& commands) {
         if (HalStatus s = check_active(); !s.ok()) return remember(s);
         if (!std::isfinite(commands.left_track_speed) || !std::isfinite(commands.right_track_speed)) {
@@ -97,13 +105,14 @@ public:
         return remember(HalStatus::good());
     }
 
+    // exact: the model's own values; boards: the boards' fixed-point steps, as over CAN.
     enum class Resolution : std::uint8_t { exact, boards };
-    void set_resolution(Resolution r) { resolution_ = r; }
-    Resolution resolution() const { return resolution_; }
+    void set_resolution(Resolution r) { resolution_ = r; }  // exact values, or the boards' fixed steps
+    Resolution resolution() const { return resolution_; }  // as set
 
-    HalStatus status() const { return status_; }
-    Lifecycle lifecycle() const { return lifecycle_; }
-    std::size_t index() const { return index_; }
+    HalStatus status() const { return status_; }  // the status of the last call
+    Lifecycle lifecycle() const { return lifecycle_; }  // where the HAL is in its lifecycle
+    std::size_t index() const { return index_; }  // the robot's index in the world
 
 private:
     HalStatus check_active() const {

@@ -1,7 +1,7 @@
 #pragma once
 // Every parameter of the kinematic mock, with its default, in one place.
 //
-// Each default says where it comes from: "DESIGN.md" for a known s-bot fact, "modelling choice"
+// Each default says where it comes from: "docs/sbot.md" for a known s-bot fact, "modelling choice"
 // for a value we picked (and why). Units are SI (metres, seconds); angles given in degrees are
 // named *_deg, everything else is radians. validate() (validation.hpp) rejects any value
 // outside its documented range; nothing is clamped silently.
@@ -50,7 +50,7 @@ struct FaultParams {
 
 // The s-bot's body and devices as the mock models them.
 struct SbotParams {
-    double radius = 0.058;  // m, turret ring: diameter 116 mm (DESIGN.md)
+    double radius = 0.058;  // m, turret ring: diameter 116 mm (docs/sbot.md)
     // m/s, per track. Modelling choice: the real s-bot's top speed is of this order (lead's note);
     // commands beyond it are saturated like a motor controller does.
     double max_track_speed = 0.15;
@@ -96,9 +96,9 @@ struct SbotParams {
     double gripper_tolerance_deg = 20.0;
     // m, ring-to-ring gap a forced connection (World::connect(..., force)) leaves. Modelling choice.
     double grip_gap = 0.004;
-    double aperture_open = 1.0;     // rad (DESIGN.md); each aperture in [0, 1] rad
-    double aperture_closed = 0.0;   // rad, closed on nothing (DESIGN.md)
-    double aperture_gripped = 0.30; // rad, closed on a ring (DESIGN.md)
+    double aperture_open = 1.0;     // rad (docs/sbot.md); each aperture in [0, 1] rad
+    double aperture_closed = 0.0;   // rad, closed on nothing (docs/sbot.md)
+    double aperture_gripped = 0.30; // rad, closed on a ring (docs/sbot.md)
     // rad/s, how fast the jaws close and open (gripper.hpp). Modelling choice: fast enough that
     // a close or an open completes within one 100 ms step, as the mock's gripper always did. The
     // s-bot's jaws are motor-driven and very likely slower, but we have no figure; the
@@ -119,7 +119,7 @@ struct SbotParams {
     // of 0.05 that clears the bound by twice that stray. The hill's success rates move by at
     // most 1.6 points between 1.0 and 0.9 (README, "A swarm-bot drives slower").
     double connected_drive_efficiency = 0.9;
-    double camera_range = 0.5;      // m, observer centre to LED (DESIGN.md: about 50 cm)
+    double camera_range = 0.5;      // m, observer centre to LED (docs/sbot.md: about 50 cm)
     // Modelling choice: LEDs on the far side of another robot's own ring are seen too (the spec
     // asks for every lit LED group within range; only other bodies occlude). true hides them.
     bool camera_self_occlusion = false;

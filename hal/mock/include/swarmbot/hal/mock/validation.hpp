@@ -80,7 +80,7 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
     if (s.grip_gap > s.gripper_reach) return WorldError{"sbot.grip_gap", "must not exceed sbot.gripper_reach"};
     // Found by fuzz_world: any finite aperture was accepted, and one beyond float's range (e.g.
     // 1e300 rad) read back as an infinite GripperReading::aperture. The gripper opens from 0
-    // (closed) to 1 rad (open) (hal.hpp, DESIGN.md), the range the boards' scaling carries.
+    // (closed) to 1 rad (open) (hal.hpp, docs/sbot.md), the range the boards' scaling carries.
     const char* aperture_range = "must be in [0, 1] rad (0 closed, 1 open)";
     if (!(finite(s.aperture_open) && s.aperture_open >= 0.0 && s.aperture_open <= 1.0))
         return WorldError{"sbot.aperture_open", aperture_range};

@@ -27,24 +27,28 @@
 
 namespace swarmbot::socketcan {
 
+// How a SocketCanHAL reads and writes its bus.
 struct SocketCanConfig {
-    AssemblerConfig assembler{};
+    AssemblerConfig assembler{};  // staleness limit and tick period of the snapshot assembler
     // Lockstep (deterministic runs against the board emulator): read() waits until every
     // board's status frame of one tick arrived, at most lockstep_timeout_ms, and HOST_STATUS
     // echoes that tick. Otherwise read() only drains what is already queued.
     bool lockstep = false;
-    int lockstep_timeout_ms = 200;
-    int max_frames_per_read = 256;
-    bool safe_state_on_fault = true;
+    int lockstep_timeout_ms = 200;  // lockstep: longest wait in read() for a whole tick
+    int max_frames_per_read = 256;  // read() drains at most this many frames
+    bool safe_state_on_fault = true;  // while read() reports a fault, write() sends the safe state
 };
 
+// The s-bot's boards over one SocketCAN interface, as an SBotHAL (see the file comment).
 class SocketCanHAL {
 public:
+    // Names the interface (e.g. "can0"); nothing is opened until configure().
     explicit SocketCanHAL(const char* interface_name, SocketCanConfig cfg = {}) : cfg_(cfg), assembler_(cfg.assembler) {
         const std::size_t n = interface_name ? std::strlen(interface_name) : 0;
         std::memcpy(ifname_.data(), interface_name, n < ifname_.size() - 1 ? n : ifname_.size() - 1);
     }
 
+    // Opens the socket; interface_down or io_error when it cannot.
     HalStatus configure() {
         const CanError e = open_socket();
         if (!e.ok()) {
@@ -55,12 +59,14 @@ public:
         return status_ = HalStatus::good();
     }
 
+    // Starts the exchange and sends the safe state (HOST_STATUS inactive).
     HalStatus activate() {
         if (state_ == Lifecycle::unconfigured) return status_ = HalStatus::failed(HalError::not_configured);
         state_ = Lifecycle::active;
         return status_ = send_commands(ActuatorCommands::safe(), HostState::inactive);
     }
 
+    // Sends the safe state and stops the exchange.
     HalStatus deactivate() {
         if (state_ == Lifecycle::unconfigured) return status_ = HalStatus::failed(HalError::not_configured);
         const HalStatus s = send_commands(ActuatorCommands::safe(), HostState::inactive);
@@ -68,6 +74,7 @@ public:
         return status_ = s;
     }
 
+    // One read cycle: drains the bus into `out`; a fault names a stale, missing or failing device or a bus problem.
     HalStatus read(SensorSnapshot& out) {
         if (state_ != Lifecycle::active) return status_ = HalStatus::failed(state_ == Lifecycle::unconfigured ? HalError::not_configured : HalError::not_active);
         cycle_bus_error_ = false;
@@ -84,6 +91,7 @@ public:
         return status_ = s;
     }
 
+    // Sends the command frames and HOST_STATUS (the safe state instead while read() reports a fault).
     HalStatus write(const ActuatorCommands& commands) {
         if (state_ != Lifecycle::active) return HalStatus::failed(state_ == Lifecycle::unconfigured ? HalError::not_configured : HalError::not_active);
         if (cfg_.safe_state_on_fault && status_.is_fault()) {
@@ -96,6 +104,7 @@ public:
         return s;
     }
 
+    // The status of the last call.
     HalStatus status() const { return status_; }
 
     // ---- lockstep start ----
@@ -118,17 +127,17 @@ public:
     }
 
     // ---- diagnostics ----
-    const MalformedCounts& malformed() const { return assembler_.malformed(); }
-    const SnapshotAssembler& assembler() const { return assembler_; }
-    const CanError& last_can_error() const { return last_error_; }
-    std::uint32_t error_frame_count() const { return error_frames_; }
-    bool bus_off() const { return bus_off_; }
-    bool interface_down() const { return interface_down_; }
+    const MalformedCounts& malformed() const { return assembler_.malformed(); }  // malformed frames, per kind
+    const SnapshotAssembler& assembler() const { return assembler_; }  // per-device ages and last data
+    const CanError& last_can_error() const { return last_error_; }  // the last error frame or socket error
+    std::uint32_t error_frame_count() const { return error_frames_; }  // error frames received
+    bool bus_off() const { return bus_off_; }  // the bus-off latch
+    bool interface_down() const { return interface_down_; }  // the interface-down latch
     // Clears the bus-off latch after the controller was restarted out of band.
     void recover_bus_off() { bus_off_ = false; }
-    std::uint16_t host_tick() const { return host_tick_; }
-    const char* interface_name() const { return ifname_.data(); }
-    const SocketCanConfig& config() const { return cfg_; }
+    std::uint16_t host_tick() const { return host_tick_; }  // the tick HOST_STATUS carries next
+    const char* interface_name() const { return ifname_.data(); }  // as given to the constructor
+    const SocketCanConfig& config() const { return cfg_; }  // as given to the constructor
 
 private:
     enum class Lifecycle : std::uint8_t { unconfigured, inactive, active };
