@@ -70,7 +70,8 @@ std::optional<std::string> check_percepts(const Percepts& p) {
                                          {"turret_angle", p.turret_angle}}))
         return e;
     for (std::size_t i = 0; i < p.proximity.size(); ++i)
-        if (!std::isfinite(p.proximity[i])) return "proximity[" + std::to_string(i) + "] not finite";
+        // Appended, not "literal" + string: GCC 12 reports a false -Wrestrict on that for 32-bit ARM (GCC bug 105651).
+        if (!std::isfinite(p.proximity[i])) return std::string("proximity[").append(std::to_string(i)).append("] not finite");
     return std::nullopt;
 }
 
