@@ -15,6 +15,8 @@ packages=(
   graphviz valgrind
   time                                      # peak memory of a run (GNU time), in the merge soak
   chromium                                  # renders hill_crossing --replay in a test
+  doxygen                                   # API reference (docs target, docs test)
+  slurm-wlm munge parallel                  # the sweep tests: a one-node Slurm cluster, GNU parallel
 )
 
 missing=()
