@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(CLI11 CONFIG REQUIRED)
 add_executable(bench_controller bench_controller.cpp)
 target_link_libraries(bench_controller PRIVATE swarmbot::core CLI11::CLI11 swarmbot_atomic64)
@@ -7,16 +8,20 @@ target_compile_options(bench_controller PRIVATE -Wno-mismatched-new-delete)
 
 if(SWARMBOT_BUILD_TESTS)
   foreach(strategy IN ITEMS independent basic preemptive coordination)
-    add_test(NAME bench:controller:${strategy}
-             COMMAND bench_controller --strategy ${strategy} --ticks 200000 --require-zero-allocations)
-    set_tests_properties(bench:controller:${strategy} PROPERTIES LABELS bench)
+    foreach(controller IN ITEMS study refined)
+      add_test(NAME bench:controller:${controller}:${strategy}
+               COMMAND bench_controller --strategy ${strategy} --controller ${controller} --ticks 200000 --require-zero-allocations)
+      set_tests_properties(bench:controller:${controller}:${strategy} PROPERTIES LABELS bench)
+    endforeach()
   endforeach()
   find_program(VALGRIND valgrind)
   if(VALGRIND)
     foreach(strategy IN ITEMS basic coordination)
-      add_test(NAME bench:controller_instructions:${strategy}
-               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instructions_per_tick.sh $<TARGET_FILE:bench_controller> ${strategy})
-      set_tests_properties(bench:controller_instructions:${strategy} PROPERTIES LABELS bench)
+      foreach(controller IN ITEMS study refined)
+        add_test(NAME bench:controller_instructions:${controller}:${strategy}
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instructions_per_tick.sh $<TARGET_FILE:bench_controller> ${strategy} ${controller})
+        set_tests_properties(bench:controller_instructions:${controller}:${strategy} PROPERTIES LABELS bench)
+      endforeach()
     endforeach()
   endif()
 endif()

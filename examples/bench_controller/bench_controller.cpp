@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench_controller: cost of one control tick of Controller<Strategy, HAL> over a synthesized
 // sensor sequence that walks the strategy through its states, and heap allocations per tick
 // (global operator new is replaced in this binary to count them).
@@ -77,7 +78,7 @@ private:
 };
 
 template <class S>
-int run(unsigned long long ticks, bool require_zero) {
+int run(const char* controller_name, unsigned long long ticks, bool require_zero) {
     SyntheticHal hal;
     Controller<S, SyntheticHal> controller(hal, 42);
     controller.start();
@@ -93,7 +94,7 @@ int run(unsigned long long ticks, bool require_zero) {
     const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(ticks);
     unsigned visited = 0;
     for (unsigned m = visited_mask; m != 0; m &= m - 1) ++visited;
-    std::printf("strategy=%s ticks=%llu ns_per_tick=%.1f allocations_per_tick=%.6f states_visited=%u sink=%g\n", S::name, ticks,
+    std::printf("controller=%s strategy=%s ticks=%llu ns_per_tick=%.1f allocations_per_tick=%.6f states_visited=%u sink=%g\n", controller_name, S::name, ticks,
                 ns, static_cast<double>(allocs) / static_cast<double>(ticks), visited, static_cast<double>(hal.sink()));
     if (require_zero && allocs != 0) {
         std::fprintf(stderr, "bench_controller: %llu heap allocations in the control loop\n", allocs);
@@ -106,10 +107,13 @@ int run(unsigned long long ticks, bool require_zero) {
 int main(int argc, char** argv) {
     CLI::App app{"bench_controller: cost and heap allocations of one control tick"};
     std::string strategy = "basic";
+    std::string controller = "refined";
     unsigned long long ticks = 1000000;
     bool require_zero = false;
     app.add_option("--strategy", strategy, "independent|basic|preemptive|coordination")
         ->check(CLI::IsMember({"independent", "basic", "preemptive", "coordination"}));
+    app.add_option("--controller", controller, "study|refined: the study's controller or ours (default refined)")
+        ->check(CLI::IsMember({"study", "refined"}));
     app.add_option("--ticks", ticks, "control ticks to run (1..10^10)")->check(CLI::Range(1ull, 10000000000ull));
     app.add_flag("--require-zero-allocations", require_zero, "exit 1 if the control loop allocates");
     try {
@@ -121,6 +125,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     int rc = 2;
-    with_strategy(strategy.c_str(), [&]<class S>() { rc = run<S>(ticks, require_zero); });
+    const Family family = controller == "study" ? Family::study : Family::refined;
+    with_strategy(family, strategy.c_str(), [&]<class S>() { rc = run<S>(controller.c_str(), ticks, require_zero); });
     return rc;
 }

@@ -11,6 +11,7 @@
 #include "cells.hpp"
 #include "checked_run.hpp"
 #include "summary_tally.hpp"
+#include "swarmbot/experiment/wilson_interval.hpp"
 
 namespace swarmbot::fault_sweep {
 
@@ -32,11 +33,8 @@ std::vector<ex::TrialSpec> sweep_trials(const SweepConfig& cfg, const std::vecto
 std::size_t sweep_trial_count(const SweepConfig& cfg, const std::vector<FaultCell>& cells);
 ex::TrialSpec sweep_trial(const SweepConfig& cfg, const std::vector<ex::Scenario>& scenarios, std::size_t i);
 
-// A success rate's 95 % Wilson score interval (sound at small n and at rates near 0 or 1).
-struct Interval {
-    double low = 0.0, high = 0.0;
-};
-Interval wilson_interval(std::size_t successes, std::size_t trials);
+using ex::Interval;
+using ex::wilson_interval;
 
 struct CellRow {
     ex::StrategyId strategy = ex::StrategyId::basic;

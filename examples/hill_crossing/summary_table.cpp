@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "summary_table.hpp"
 
 #include <cstdio>
@@ -14,6 +15,14 @@ std::string percent(double rate) {
     return buf;
 }
 
+// The success rate's 95% Wilson interval, in percent to 0.1.
+std::string interval(const ex::CellSummary& c) {
+    const ex::Interval ci = ex::wilson_interval(c.successes, c.trials);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "[%.1f, %.1f]", 100.0 * ci.low, 100.0 * ci.high);
+    return buf;
+}
+
 std::string times(const ex::CellSummary& c) {
     if (!c.median_time_s) return "-";
     char buf[64];
@@ -24,7 +33,7 @@ std::string times(const ex::CellSummary& c) {
 }  // namespace
 
 std::string summary_table(const std::vector<ex::CellSummary>& cells) {
-    const TableRow head = {"controller", "strategy", "scenario", "trials", "success", "median [IQR] time (s)",
+    const TableRow head = {"controller", "strategy", "scenario", "trials", "success", "95% CI", "median [IQR] time (s)",
                            "toppled", "assembled", "retreat cycles"};
     std::vector<TableRow> rows;
     for (const ex::CellSummary& c : cells) {
@@ -35,7 +44,7 @@ std::string summary_table(const std::vector<ex::CellSummary>& cells) {
             cycles = buf;
         }
         rows.push_back({controller_label(c.controller, c.refinements, c.strategy), ex::strategy_name(c.strategy),
-                        scenario_label(c.scenario), std::to_string(c.trials), percent(c.success_rate), times(c),
+                        scenario_label(c.scenario), std::to_string(c.trials), percent(c.success_rate), interval(c), times(c),
                         percent(c.toppled_rate), percent(c.assembly_rate), cycles});
     }
     return text_table(head, rows);

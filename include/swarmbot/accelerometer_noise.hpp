@@ -1,46 +1,18 @@
+// SPDX-License-Identifier: MIT
 #pragma once
-// An s-bot's running estimate of its accelerometer's noise, so that hill detection and the
-// danger of toppling can stand clear of it.
+// An s-bot's running estimate of its accelerometer's noise, so that hill detection
+// (noise_aware_hill) and the danger of toppling (noise_aware_danger) can stand clear of it: one
+// noisy reading past a threshold otherwise sends a group back from a hill that is not there
+// (the measurements: docs/refinements.md, docs/history.md).
 //
-// Hill detection. Connected coordination detects a hill at 6 deg of inclination; with 5 deg of
-// noise (per axis) flat ground reads more than that on about one tick in two, and two such ticks
-// running, which confirm a hill, come about once in four ticks: the swarm-bot retreated from
-// hills that were not there, remembering their random orientations (fault_sweep, accelerometer
-// 5 deg: 31.5% success against 88.5% at 2 deg).
-//
-// Danger of toppling (an s-bot on its own: Independent Phototaxis, Avoid Obstacle, Self
-// Assemble). One reading beyond 11 deg is danger; on flat ground a reading passes that with
-// probability exp(-(11 / sigma)^2 / 2) (the reading's horizontal part is a 2-D Gaussian): 1e-7
-// at 2 deg, 0.12% at 3 deg, 2.3% at 4 deg, 8.9% at 5 deg. That is the cliff of fault_sweep
-// between 3 and 4 deg (connected coordination, 30 deg hill at angle 60, 200 trials: 79% -> 57%
-// -> 48% at 3 / 4 / 5 deg): three s-bots in Independent Phototaxis read about 30 ticks a second
-// between them, so from 4 deg one of them "sees" danger within the first second (the first
-// retreat came at 8.4 s on average at 3 deg, at 2.4 s at 4 deg, at 0.4 s at 5 deg), retreats,
-// shows green, and the others follow it into Anti Phototaxis (they see green): the group
-// assembles in the start zone (at 5 deg every seed within 0.6 m of its back wall, against
-// 0.6-1.8 m without noise), where the assembling s-bot's perceptron (evolved in the open)
-// slides along the wall, loses the seed and is left behind; left alone in Self Assemble it
-// either never assembles (timeout) or chases the red swarm-bot onto the hill, where at 5 deg
-// its single readings miss the real danger on about four ticks in ten, and topples (5 deg: 36
-// such topples and 21 such timeouts in 104 failures).
-// So under noise the danger test reads the mean of the last few readings (topple_risk): enough
-// of them that the threshold lies Parameters::danger_noise_multiple deviations of that mean
-// above flat ground, at most tilt_capacity of them (each one more lags a climbing s-bot's tilt
-// by half a tick), and while the mean is near the threshold the s-bot does not climb
-// (ToppleRisk::uncertain, Parameters::danger_hold_margin), so the lag costs it no tilt.
-// Anti Phototaxis reads the slope it retreats down from the same mean (on_slope).
-//
-// The estimate uses the horizontal part of gravity the accelerometer reads (sin(inclination)
-// towards uphill, turret frame): between two ticks the true value hardly changes (a robot turning
-// at 1 rad/s on a 10 deg slope moves it by about 0.5 deg of tilt; climbing onto a hill by a few
-// degrees a tick for a second), while independent noise of sigma per axis makes the step's
-// squared length 4 sigma^2 on average. An exponential average of that square over about
-// 1 / Parameters::noise_estimate_rate ticks is dominated by flat ground and long slopes. It
-// starts at 0 (no noise assumed) and is kept across states. It is divided by the weight the
-// steps seen so far carry (1 - (1 - rate)^steps), so at first it is their plain mean: the
-// danger test needs the estimate in the first second of a trial, when the s-bots drive off and
-// the undivided average would still be a small fraction of the noise (sigma_upper() bounds
-// what those first few steps can say).
+// The estimate: between two ticks the horizontal part of gravity the accelerometer reads
+// (sin(inclination) towards uphill, turret frame) hardly changes, while independent noise of
+// sigma per axis makes the step's squared length 4 sigma^2 on average. An exponential average of
+// that square over about 1 / Parameters::noise_estimate_rate ticks, divided by the weight the
+// steps seen so far carry (so at first it is their plain mean), kept across states; sigma_upper()
+// bounds what the first few steps can say. The danger test reads the mean of the fewest last
+// readings that put the threshold Parameters::danger_noise_multiple deviations above flat ground
+// (at most tilt_capacity), and reports uncertain within Parameters::danger_hold_margin of it.
 
 #include <algorithm>
 #include <array>
@@ -123,11 +95,9 @@ struct AccelerometerNoise {
 
     // How many of the last readings the danger test averages: the fewest n whose mean's noise,
     // sigma / sqrt(n), puts topple_danger_inclination Parameters::danger_noise_multiple
-    // deviations above flat ground, sigma being sigma_upper() (three s-bots read 30 times a
-    // second between them: trusting the young estimate's low draws, the first retreat was from
-    // flat ground near the start in 19 of 200 trials at 5 deg, with the bound in 4); 1 (the
-    // reading itself) at low noise (up to 2.75 deg with the defaults, once the estimate has
-    // matured), at most the readings held.
+    // deviations above flat ground, sigma being sigma_upper() (a young estimate's low draws
+    // would otherwise retreat from flat ground); 1 (the reading itself) at low noise (up to
+    // 2.75 deg with the defaults, once the estimate has matured), at most the readings held.
     std::size_t danger_readings(const Parameters& prm) const {
         const float allowed = prm.topple_danger_inclination / prm.danger_noise_multiple;  // noise of the mean
         const float ratio = sigma_upper() / allowed;

@@ -32,3 +32,19 @@ add_test(NAME docs.version_files
 
 set_tests_properties(docs.doxygen docs.doxygen_fails_on_warning docs.links docs.links_detects_broken
   docs.index_complete docs.version_files PROPERTIES LABELS docs TIMEOUT 120)
+
+# docs.parameters_generated   docs/parameters.md is what `hill_crossing --list-parameters --format markdown` prints
+# docs.refinements_generated  docs/refinements.md's table is what `--list-refinements --format markdown` prints
+if(SWARMBOT_BUILD_EXAMPLES)
+  set(check_generated "${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake")
+  add_test(NAME docs.parameters_generated
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hill_crossing> "-DARGS=--list-parameters;--format;markdown"
+            -DFILE=${PROJECT_SOURCE_DIR}/docs/parameters.md -P "${check_generated}")
+  add_test(NAME docs.refinements_generated
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hill_crossing> "-DARGS=--list-refinements;--format;markdown"
+            -DFILE=${PROJECT_SOURCE_DIR}/docs/refinements.md
+            "-DBEGIN=<!-- begin: hill_crossing --list-refinements --format markdown -->"
+            "-DEND=<!-- end: hill_crossing --list-refinements --format markdown -->" -P "${check_generated}")
+  set_tests_properties(docs.parameters_generated docs.refinements_generated PROPERTIES LABELS docs TIMEOUT 60)
+endif()
+

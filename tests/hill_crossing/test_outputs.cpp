@@ -181,12 +181,13 @@ TEST_CASE("the summary table has a row per cell with success rate and median and
     std::istringstream in(t);
     std::string head;
     std::getline(in, head);
-    for (const char* col : {"controller", "strategy", "scenario", "success", "median [IQR] time (s)", "toppled", "assembled"})
+    for (const char* col : {"controller", "strategy", "scenario", "success", "95% CI", "median [IQR] time (s)", "toppled", "assembled"})
         CHECK(head.find(col) != std::string::npos);
     CHECK(std::count(t.begin(), t.end(), '\n') == 2 + 8);  // 2 controllers x 2 strategies x 2 scenarios
     CHECK(t.find("study       independent") != std::string::npos);
     CHECK(t.find("refined     coordination") != std::string::npos);
     // Seeds 10, 11, 12: one success (seed 12, 11.2 s), one topple, one timeout in every cell.
     CHECK(t.find("33%") != std::string::npos);
+    CHECK(t.find("33%      [6.1, 79.2]") != std::string::npos);  // Wilson's 95% interval of 1 in 3
     CHECK(t.find("11.2 [11.2, 11.2]") != std::string::npos);
 }

@@ -1,7 +1,9 @@
-// The study's qualitative findings on the default matrix (4 strategies x 4 scenarios x 20
-// trials x 3 s-bots, the same run `hill_crossing` makes with no flags): every row of the
-// README's findings table. Two rows sit exactly on their bound in these 20 trials (basic and
-// preemptive on the oblique hill, 10 of 20), so a change that moves one trial there fails here.
+// SPDX-License-Identifier: MIT
+// The study's qualitative findings, as the refined controller meets them on the default matrix
+// (4 strategies x 4 scenarios x 20 trials x 3 s-bots, seed 1: the seeds the refinements were
+// chosen on, so this is a regression test, not a result; docs/results.md has the held-out
+// figures of both controllers). Two rows sit exactly on their bound in these 20 trials (basic
+// and preemptive on the oblique hill, 10 of 20), so a change that moves one trial there fails here.
 #include <catch2/catch.hpp>
 
 #include <cstdio>

@@ -4,3 +4,4 @@
 #include "swarmbot/experiment/scenario.hpp"
 #include "swarmbot/experiment/summary.hpp"
 #include "swarmbot/experiment/trial.hpp"
+#include "swarmbot/experiment/wilson_interval.hpp"

@@ -178,7 +178,7 @@ protected:
 };
 
 // Changes a trial's world parameters after world_params() made them: for sweeps over a model
-// parameter that no scenario flag names (the README's gripper jaw speeds). Empty: none.
+// parameter that no scenario flag names (bench_model_parameter's gripper jaw speeds). Empty: none.
 using WorldAdjustment = std::function<void(mock::WorldParams&)>;
 
 // What a run sets beyond its trial specs: the controller's parameters (every robot's) and the

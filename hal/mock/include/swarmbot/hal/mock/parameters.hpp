@@ -99,25 +99,15 @@ struct SbotParams {
     double aperture_open = 1.0;     // rad (docs/sbot.md); each aperture in [0, 1] rad
     double aperture_closed = 0.0;   // rad, closed on nothing (docs/sbot.md)
     double aperture_gripped = 0.30; // rad, closed on a ring (docs/sbot.md)
-    // rad/s, how fast the jaws close and open (gripper.hpp). Modelling choice: fast enough that
-    // a close or an open completes within one 100 ms step, as the mock's gripper always did. The
-    // s-bot's jaws are motor-driven and very likely slower, but we have no figure; the
-    // controller is tested against slow jaws too (0.7 rad/s: 1 s from open to a ring). README,
-    // "The gripper takes time", gives what slower jaws do to the experiment's figures.
+    // rad/s, how fast the jaws close and open (gripper.hpp). Modelling choice: a close or an
+    // open completes within one 100 ms step; the s-bot's jaws are very likely slower, but we
+    // have no figure (docs/calibration.md: what slower jaws do).
     double gripper_jaw_speed = 10.0;
     // Share of its commanded track speed that an s-bot's tracks achieve while it belongs to a
-    // swarm-bot (swarmbot.hpp, track_drive), in (0, 1]. Calibration, not a measured figure. The
-    // kinematic mock has no forces: without this a swarm-bot whose tracks agree drives exactly
-    // as fast as a lone s-bot. Connected s-bots push and pull on one another through the
-    // gripper joint (their tracks never point exactly the same way, and each steers by its own
-    // camera), which loads their motors below free-running speed; we have no figure for how
-    // much. The study's flat-ground finding bounds it: preemptive self-assembly must come out at
-    // least 20% slower than independent execution. Over 1,000 trials on seeds the default
-    // matrix does not use (100001-101000) that cost is 19.9% at 1.0, 24.2% at 0.95 and 29.6%
-    // at 0.9, and the 20-trial matrix's median strayed 4 points from the 1,000-trial figure at
-    // 1.0 (seeds 1-20 read 15.8%, seeds 1-1,000 19.8%). We take 0.9, the largest value in steps
-    // of 0.05 that clears the bound by twice that stray. The hill's success rates move by at
-    // most 1.6 points between 1.0 and 0.9 (README, "A swarm-bot drives slower").
+    // swarm-bot (swarmbot.hpp, track_drive), in (0, 1]. Calibrated, not measured: the kinematic
+    // mock has no forces, and connected s-bots load each other's motors through the gripper
+    // joint; the study's flat-ground finding (preemptive at least 20% slower) bounds it
+    // (docs/calibration.md gives the sweep and the choice).
     double connected_drive_efficiency = 0.9;
     double camera_range = 0.5;      // m, observer centre to LED (docs/sbot.md: about 50 cm)
     // Modelling choice: LEDs on the far side of another robot's own ring are seen too (the spec
