@@ -23,8 +23,20 @@ ParseResult fail(std::string message) {
     return r;
 }
 
-const char* const known_flags[] = {"--can", "--lockstep", "--robots", "--strategy", "--hill-slope", "--hill-angle",
-                                   "--seed", "--time-limit", "--noise", "--json", "--lockstep-timeout-ms", "--help"};
+const char* const known_flags[] = {"--can", "--lockstep", "--robots", "--strategy", "--hill-slope", "--hill-angle", "--seed",
+                                   "--time-limit", "--noise", "--json", "--lockstep-timeout-ms", "--allow-invalid", "--key-files", "--help"};
+
+// Comma-separated non-empty items ("a,,b" has an empty one).
+std::vector<std::string> split_commas(const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', start);
+        out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) return out;
+        start = comma + 1;
+    }
+}
 
 // The flag a CLI11 error is about (the longest known flag its message names), or "".
 std::string flag_in(const std::string& message) {
@@ -49,10 +61,12 @@ ParseResult parse_options(int argc, char** argv) {
                  "ticks its controllers), so that N sbot_firmware --lockstep processes reproduce\n"
                  "hill_crossing --trials 1 --seed S exactly. Without it, the boards run on a 10 Hz monotonic clock\n"
                  "and the world applies the last commands received. Ends when the trial ends (success, topple or\n"
-                 "time limit); exit status 0, 1 on a CAN or lockstep failure, 2 on bad arguments.",
+                 "time limit); exit status 0, 1 on a CAN or lockstep failure, 2 on bad arguments, 3 when the trial\n"
+                 "is invalid (a second sender, answers for other ticks, drops, invalid or forged frames, safe stops,\n"
+                 "a restarted firmware; the record says which) unless --allow-invalid.",
                  "sbot_board_emulator"};
-    std::string can, robots, strategy, slope, angle, seed, time_limit, noise, json, timeout;
-    bool lockstep = false;
+    std::string can, robots, strategy, slope, angle, seed, time_limit, noise, json, timeout, key_files;
+    bool lockstep = false, allow_invalid = false;
     app.add_option("--can", can, "CAN interfaces, comma-separated, robot k on the k-th (e.g. vcan0,vcan1,vcan2)")->required();
     app.add_flag("--lockstep", lockstep, "deterministic: a tick advances when every robot's commands for it arrived");
     CLI::Option* o_robots = app.add_option("--robots", robots, "number of s-bots; default (and it must be) the number of interfaces");
@@ -64,7 +78,9 @@ ParseResult parse_options(int argc, char** argv) {
     CLI::Option* o_noise = app.add_option("--noise", noise, "sensor noise level in [0, 1]; default 0");
     CLI::Option* o_json = app.add_option("--json", json, "write {\"trials\": [record]} (hill_crossing's record fields) to FILE");
     CLI::Option* o_timeout = app.add_option("--lockstep-timeout-ms", timeout, "lockstep: longest wait for a robot; default 10000");
-    for (CLI::Option* o : {o_robots, o_strategy, o_slope, o_angle, o_seed, o_time, o_noise, o_json, o_timeout}) o->expected(1);
+    app.add_flag("--allow-invalid", allow_invalid, "exit 0 on an invalid trial too (the record still says it is invalid)");
+    CLI::Option* o_keys = app.add_option("--key-files", key_files, "authenticate each bus: robot k's key file (32 hex digits) k-th, comma-separated");
+    for (CLI::Option* o : {o_robots, o_strategy, o_slope, o_angle, o_seed, o_time, o_noise, o_json, o_timeout, o_keys}) o->expected(1);
     app.get_formatter()->column_width(34);
 
     try {
@@ -89,19 +105,15 @@ ParseResult parse_options(int argc, char** argv) {
 
     Options o;
     o.lockstep = lockstep;
+    o.allow_invalid = allow_invalid;
     // --can: names, one robot each, none twice.
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = can.find(',', start);
-        const std::string name = can.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    for (const std::string& name : split_commas(can)) {
         if (name.empty() || name.size() >= IFNAMSIZ || name.find_first_of(" /\t") != std::string::npos)
             return fail("--can: '" + can + "' is not valid; expected interface names (1 to " + std::to_string(IFNAMSIZ - 1) +
                         " characters) separated by commas");
         if (std::find(o.interfaces.begin(), o.interfaces.end(), name) != o.interfaces.end())
             return fail("--can: interface '" + name + "' given twice; expected one interface per robot");
         o.interfaces.push_back(name);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
     }
     if (o.interfaces.size() > ex::max_robots) return fail("--can: more interfaces than the experiment's 1000 robots");
     o.scenario.robots = o.interfaces.size();
@@ -136,6 +148,17 @@ ParseResult parse_options(int argc, char** argv) {
         if (json.empty() || fs::is_directory(p, ec) || !fs::is_directory(dir, ec))
             return fail("--json: '" + json + "' is not valid; expected a file path in an existing directory");
         o.json = json;
+    }
+    if (o_keys->count() > 0) {
+        const std::vector<std::string> files = split_commas(key_files);
+        if (files.size() != o.interfaces.size())
+            return fail("--key-files: " + std::to_string(files.size()) + " files for " + std::to_string(o.interfaces.size()) +
+                        " interfaces; expected one key file per robot");
+        for (const std::string& file : files) {
+            socketcan::MacKey k;
+            if (const char* why = socketcan::read_key_file(file.c_str(), k)) return fail("--key-files: '" + file + "' " + why);
+            o.keys.push_back(k);
+        }
     }
     if (auto e = ex::check_scenario_world(o.scenario, o.seed)) return fail(*e);
     ParseResult r;

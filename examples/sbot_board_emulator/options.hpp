@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "swarmbot/experiment/scenario.hpp"
+#include "swarmbot/hal/socketcan/authentication.hpp"
 
 namespace swarmbot::board_emulator {
 
@@ -19,6 +20,8 @@ struct Options {
     std::optional<experiment::StrategyId> strategy;  // only labels the record
     std::optional<std::string> json;
     int lockstep_timeout_ms = 10000;
+    bool allow_invalid = false;                 // exit 0 on an invalid trial too
+    std::vector<socketcan::MacKey> keys;        // --key-files: robot k's key; empty: no authentication
 };
 
 struct ParseResult {

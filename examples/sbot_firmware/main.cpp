@@ -2,14 +2,21 @@
 // on a monotonic clock (or, with --lockstep, paced by the board emulator's ticks). SIGINT and
 // SIGTERM end the loop cleanly: the HAL is deactivated, which commands the safe state.
 // The controller's RNG is seeded as robot K of a hill_crossing trial with seed S.
+//
+// --lockstep: the controller ticks only on a whole board tick. While none arrives within
+// --lockstep-timeout-ms the controller is paused (never ticked on missing data): HOST_STATUS says
+// "waiting" (the boards re-send the tick), and after the stale limit "stalled" with the safe state
+// commanded; it resumes when the tick arrives.
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "options.hpp"
 #include "swarmbot/controller.hpp"
 #include "swarmbot/hal/socketcan/control_loop.hpp"
 #include "swarmbot/hal/socketcan/socketcan_hal.hpp"
@@ -17,19 +24,64 @@
 
 namespace {
 
+using sbot_firmware::Options;
+
 volatile std::sig_atomic_t stop_requested = 0;
 extern "C" void on_signal(int) { stop_requested = 1; }
 
-struct Options {
-    std::string can;
-    std::string strategy;
-    std::uint64_t seed = 0;
-    std::uint64_t robot = 0;
-    bool lockstep = false;
-    std::uint64_t ticks = 0;  // 0: until a signal
-    int lockstep_timeout_ms = 200;
-};
+long monotonic_ms() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_MONOTONIC, &ts);
+    return static_cast<long>(ts.tv_sec) * 1000L + ts.tv_nsec / 1000000L;
+}
 
+// What the bus brought, at the end.
+void print_counters(const swarmbot::socketcan::SocketCanHAL& hal, std::uint64_t pauses) {
+    using namespace swarmbot::socketcan;
+    const SnapshotAssembler& a = hal.assembler();
+    std::string malformed, rejected;
+    for (std::size_t k = 0; k < malformed_kind_count; ++k)
+        malformed += std::string(k ? ", " : "") + malformed_name(static_cast<Malformed>(k)) + " " + std::to_string(a.malformed().count[k]);
+    for (std::size_t k = 0; k < tick_reject_kind_count; ++k)
+        rejected += std::string(k ? ", " : "") + tick_reject_name(static_cast<TickReject>(k)) + " " + std::to_string(a.rejected().count[k]);
+    std::fprintf(stderr,
+                 "sbot_firmware: frames accepted %u; malformed %u (%s); rejected %u (%s); board ticks forged %u, lost %u, "
+                 "restarts %u; dropped by the socket %u; answers re-sent %u; pauses %llu\n",
+                 a.accepted(), a.malformed().total(), malformed.c_str(), a.rejected().total(), rejected.c_str(), a.ticks().forged,
+                 a.ticks().lost, a.ticks().restarts, hal.rx_dropped(), hal.answers_resent(), static_cast<unsigned long long>(pauses));
+}
+
+// Lockstep: the boards' next whole tick did not come within the timeout. Tells the boards (waiting,
+// then stalled with the safe state) and reports the change once.
+struct Pause {
+    std::uint64_t timeouts = 0;  // in a row
+    std::uint64_t episodes = 0;
+    long since_ms = 0;
+
+    void on_timeout(swarmbot::socketcan::SocketCanHAL& hal, const Options& o, std::uint64_t ticks) {
+        const std::uint32_t limit = hal.config().assembler.stale_limit_ticks;
+        if (timeouts++ == 0) {
+            since_ms = monotonic_ms() - o.lockstep_timeout_ms;
+            ++episodes;
+            std::fprintf(stderr, "sbot_firmware: tick %llu: waiting: no whole board tick after tick %u within %d ms (controller paused; "
+                                 "frames dropped by the socket so far: %u)\n",
+                         static_cast<unsigned long long>(ticks), static_cast<unsigned>(hal.answered_tick()), o.lockstep_timeout_ms,
+                         hal.rx_dropped());
+        }
+        const bool stalled = timeouts >= limit;
+        if (stalled && timeouts == limit)
+            std::fprintf(stderr, "sbot_firmware: tick %llu: safe stop: stale_data (no whole board tick for %ld ms: safe state commanded, "
+                                 "controller paused)\n",
+                         static_cast<unsigned long long>(ticks), monotonic_ms() - since_ms);
+        hal.send_pause(stalled);
+    }
+    void on_tick(std::uint64_t ticks) {
+        if (timeouts == 0) return;
+        std::fprintf(stderr, "sbot_firmware: tick %llu: resumed after %ld ms paused\n", static_cast<unsigned long long>(ticks),
+                     monotonic_ms() - since_ms);
+        timeouts = 0;
+    }
+};
 
 template <class Strategy>
 int run(const Options& o) {
@@ -37,6 +89,7 @@ int run(const Options& o) {
     socketcan::SocketCanConfig cfg;
     cfg.lockstep = o.lockstep;
     cfg.lockstep_timeout_ms = o.lockstep_timeout_ms;
+    cfg.key = o.key ? &*o.key : nullptr;
     socketcan::SocketCanHAL hal(o.can.c_str(), cfg);
     Controller<Strategy, socketcan::SocketCanHAL> controller(hal, controller_seed(o.seed, o.robot));
     const HalStatus started = controller.start();
@@ -45,8 +98,9 @@ int run(const Options& o) {
                      socketcan::can_error_name(hal.last_can_error().kind));
         return 1;
     }
-    std::fprintf(stderr, "sbot_firmware: robot %llu, strategy %s, seed %llu, on %s%s\n", static_cast<unsigned long long>(o.robot),
-                 o.strategy.c_str(), static_cast<unsigned long long>(o.seed), o.can.c_str(), o.lockstep ? " (lockstep)" : "");
+    std::fprintf(stderr, "sbot_firmware: robot %llu, strategy %s, seed %llu, on %s%s%s\n", static_cast<unsigned long long>(o.robot),
+                 o.strategy.c_str(), static_cast<unsigned long long>(o.seed), o.can.c_str(), o.lockstep ? " (lockstep)" : "",
+                 o.key ? ", authenticated" : "");
     if (o.lockstep) {
         // The first tick waits for the boards: ticking on the silence before the emulator runs
         // would safe-stop the machine and the run would no longer be the in-process one. Until
@@ -58,7 +112,13 @@ int run(const Options& o) {
     ::clock_gettime(CLOCK_MONOTONIC, &next);
     HalStatus last = HalStatus::good();
     bool last_safe = false;
+    Pause pause;
     while (!stop_requested && (o.ticks == 0 || controller.ticks() < o.ticks)) {
+        if (o.lockstep && !hal.await_tick(o.lockstep_timeout_ms)) {
+            if (!stop_requested) pause.on_timeout(hal, o, controller.ticks());
+            continue;
+        }
+        pause.on_tick(controller.ticks());
         const HalStatus s = controller.tick();
         // Report changes only: no output in the steady state of the loop.
         if (s.error != last.error || s.health != last.health || controller.safe_stopped() != last_safe) {
@@ -74,37 +134,28 @@ int run(const Options& o) {
         if (!o.lockstep) socketcan::sleep_until_next_period(next, 100000000L, stop_requested);
     }
     const HalStatus stopped = controller.stop();  // deactivate: the safe state is commanded
-    const auto& m = hal.malformed();
-    std::fprintf(stderr, "sbot_firmware: stopped after %llu ticks (safe state %s); malformed frames: %u\n",
-                 static_cast<unsigned long long>(controller.ticks()), stopped.ok() ? "commanded" : hal_error_name(stopped.error), m.total());
+    std::fprintf(stderr, "sbot_firmware: stopped after %llu ticks (safe state %s)\n", static_cast<unsigned long long>(controller.ticks()),
+                 stopped.ok() ? "commanded" : hal_error_name(stopped.error));
+    print_counters(hal, pause.episodes);
     return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    Options o;
-    CLI::App app{"sbot_firmware: the s-bot's controller on its CAN bus (SocketCanHAL + Controller<Strategy>)"};
-    app.add_option("--can", o.can, "CAN interface (e.g. can0, vcan0)")->required();
-    app.add_option("--strategy", o.strategy, "independent | basic | preemptive | coordination")
-        ->required()
-        ->check(CLI::IsMember({"independent", "basic", "preemptive", "coordination"}));
-    app.add_option("--seed", o.seed, "trial seed (the RNG is seeded as robot K of a hill_crossing trial with this seed)");
-    app.add_option("--robot", o.robot, "robot index K in the trial");
-    app.add_flag("--lockstep", o.lockstep, "pace the loop by the board emulator's ticks instead of a 10 Hz clock");
-    app.add_option("--ticks", o.ticks, "stop after this many ticks (0: run until SIGINT/SIGTERM)");
-    app.add_option("--lockstep-timeout-ms", o.lockstep_timeout_ms, "lockstep: longest wait for a tick's frames")->check(CLI::Range(1, 10000));
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "sbot_firmware: %s\n", e.what());
+    const sbot_firmware::ParseResult p = sbot_firmware::parse_options(argc, argv);
+    if (!p.help.empty()) {
+        std::fputs(p.help.c_str(), stdout);
+        return 0;
+    }
+    if (!p.options) {
+        std::fprintf(stderr, "sbot_firmware: %s\n", p.error.c_str());
         return 2;
     }
     swarmbot::socketcan::on_stop_signals(on_signal);
 
     using namespace swarmbot::strategies;
+    const Options& o = *p.options;
     if (o.strategy == "independent") return run<Independent>(o);
     if (o.strategy == "basic") return run<Basic>(o);
     if (o.strategy == "preemptive") return run<Preemptive>(o);

@@ -62,7 +62,7 @@ set(core_includes "${PROJECT_SOURCE_DIR}/include")
 
 # The CAN frame decoder and snapshot assembler.
 if(TARGET swarmbot::hal_socketcan)
-  swarmbot_fuzz_target(can SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can.cpp MAX_LEN 1200
+  swarmbot_fuzz_target(can SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can.cpp MAX_LEN 8192
     INCLUDES ${core_includes} ${PROJECT_SOURCE_DIR}/hal/socketcan/include
     DEPENDS_GLOB "${PROJECT_SOURCE_DIR}/hal/socketcan/include/*.hpp")
 endif()

@@ -10,21 +10,28 @@ import json, math, os, struct, subprocess, sys, tempfile
 
 
 def can_seeds(tool):
-    frames = json.loads(subprocess.run([tool, "frames", "1", "3"], check=True, capture_output=True, text=True).stdout)["frames"]
+    frames = json.loads(subprocess.run([tool, "frames", "1", "6"], check=True, capture_output=True, text=True).stdout)["frames"]
 
     def rec(flags, ident, data):
         d = bytes.fromhex(data) if isinstance(data, str) else bytes(data)
         return bytes([flags, ident & 0xFF, ident >> 8, len(d)]) + d.ljust(8, b"\0")
 
-    def ticks():
+    def ticks(skip=()):
         blob = b""
-        for f in frames:
-            end = 8 if f["id"] == 0x707 else 0  # the camera's status closes a tick
-            blob += rec(end, f["id"], f["data"])
+        for i, f in enumerate(frames):
+            if i in skip:
+                continue
+            last = i + 1 == len(frames) or frames[i + 1]["id"] == 0x010  # the next tick's commands follow
+            blob += rec(8 if last else 0, f["id"], f["data"])
         return blob
 
+    # fuzz_can's flag 16 seals a frame (counter from its data, right CRC): fuzzed values still pass.
+    sealed = b"".join(rec(16 | (8 if f["id"] == 0x161 else 0), f["id"], f["data"]) for f in frames[:40])
     return {
         "valid_ticks": ticks(),
+        "lost_frames": ticks(skip=set(range(7, len(frames), 11))),
+        "repeated_ticks": ticks() + ticks(),
+        "sealed_frames": sealed,
         "error_frames": rec(4, 0x40, bytes(8)) + rec(4, 0x04, bytes([0, 0x20, 0, 0, 0, 0, 0, 0])) + rec(4, 0x100, bytes(8)),
         "malformed": rec(0, 0x1AB, b"\x11\x22") + rec(0, 0x100, b"\x01\x02") + rec(1, 0x100, bytes(4)) + rec(8, 0x161, bytes(8)),
     }

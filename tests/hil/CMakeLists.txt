@@ -27,8 +27,9 @@ set_tests_properties(hil_socketcan PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIM
 
 # HIL 3, 2 (with the emulator) and 4 (the emulator killed): one boot with vcan0..vcan2, three
 # firmware processes and the board emulator. HIL 3's trials: a 30 deg hill met straight on, basic
-# and connected coordination, each with the first seed of 1..20 whose in-process trial ends
-# (success preferred, else topple) within 600 ticks; each over CAN must give the in-process record.
+# and connected coordination (with authentication), each with the first seed of 1..20 whose
+# in-process trial ends (success preferred, else topple) within 600 ticks; each over CAN must give
+# the in-process record, valid.
 if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(hil_emulator hil_emulator.cpp)
@@ -42,9 +43,34 @@ if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
                        SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing>
                        SWARMBOT_CHECK_DBC=${PROJECT_SOURCE_DIR}/tests/socketcan/check_dbc.py SWARMBOT_DBC=${SWARMBOT_SBOT_DBC}
                        SWARMBOT_HIL3_STRATEGIES=basic,coordination SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
-                       SWARMBOT_HIL3_MAX_TICKS=600
+                       SWARMBOT_HIL3_MAX_TICKS=600 SWARMBOT_HIL3_AUTHENTICATE=coordination
                    $<TARGET_FILE:hil_emulator>)
   set_tests_properties(hil_emulator PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK swarmbot_vcan)
+endif()
+
+# The bus under attack (label hil; docs/bus-protection.md): one boot with vcan0..vcan2 in which a
+# 3-s-bot lockstep trial (basic, 30 deg hill, seed 1, the first 20 s of the trial that succeeds at
+# tick 359: timeout at tick 200, the swarm-bot of three assembled at 18 s) runs clean and under
+# each attack of can_injector (floods, stale, replayed and forged frames, wrong-tick statuses, a
+# rogue host) and of the test itself (an emulator stall, a firmware killed and restarted, a second
+# firmware), without and with authentication. can_injector is the hostile node.
+add_executable(can_injector can_injector.cpp)
+target_link_libraries(can_injector PRIVATE swarmbot::hal_socketcan)
+swarmbot_warnings(can_injector)
+set_target_properties(can_injector PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
+if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
+  add_executable(hil_attacks hil_attacks.cpp)
+  target_link_libraries(hil_attacks PRIVATE swarmbot_catch_main swarmbot::hal_socketcan nlohmann_json::nlohmann_json)
+  swarmbot_warnings(hil_attacks)
+  set_target_properties(hil_attacks PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
+  add_dependencies(hil_attacks sbot_firmware sbot_board_emulator hill_crossing can_injector)
+  add_test(NAME hil_attacks
+           COMMAND ${SWARMBOT_UML_RUN} --vcan 3 --timeout 400 --
+                   env SWARMBOT_FIRMWARE=$<TARGET_FILE:sbot_firmware> SWARMBOT_EMULATOR=$<TARGET_FILE:sbot_board_emulator>
+                       SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing> SWARMBOT_INJECTOR=$<TARGET_FILE:can_injector>
+                       SWARMBOT_ATTACK_STRATEGY=basic SWARMBOT_ATTACK_SLOPE=30 SWARMBOT_ATTACK_SEED=1 SWARMBOT_ATTACK_TIME_LIMIT=20
+                   $<TARGET_FILE:hil_attacks>)
+  set_tests_properties(hil_attacks PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 440 RESOURCE_LOCK swarmbot_vcan)
 endif()
 
 # HIL memory check (label hil): HIL 3 again (one trial, connected coordination: the largest
@@ -71,7 +97,7 @@ if(SWARMBOT_VALGRIND AND TARGET sbot_firmware AND TARGET sbot_board_emulator AND
                    env SWARMBOT_FIRMWARE=${memcheck_dir}/sbot_firmware SWARMBOT_EMULATOR=${memcheck_dir}/sbot_board_emulator
                        SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing>
                        SWARMBOT_HIL3_STRATEGIES=coordination SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
-                       SWARMBOT_HIL3_MAX_TICKS=450
+                       SWARMBOT_HIL3_MAX_TICKS=450 SWARMBOT_HIL3_AUTHENTICATE=coordination
                    $<TARGET_FILE:hil_emulator> "HIL 3*")
   set_tests_properties(hil_memcheck PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 540 RESOURCE_LOCK swarmbot_vcan)
 endif()

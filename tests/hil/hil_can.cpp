@@ -63,7 +63,7 @@ TEST_CASE("HIL 1: commands and sensor frames round trip between two sockets on v
         for (std::size_t i = 0; i < command_frame_count; ++i) {
             Frame f;
             REQUIRE(receive_data(board, f));
-            CHECK(dec.feed(f));
+            CHECK(dec.feed(f) != CommandFeed::rejected);
         }
         CHECK(dec.commands().gripper == c.gripper);
         CHECK(dec.commands().leds == c.leds);
@@ -124,7 +124,15 @@ TEST_CASE("HIL 1: error frames sent with CAN_ERR_FLAG decode into typed errors",
     // A receiver whose error mask is not set would not see them; ours does (CAN_RAW_ERR_FILTER).
 }
 
-TEST_CASE("HIL 4: malformed frames injected with cansend are counted and ignored", "[hil]") {
+// A frame as cansend writes it: ID#HEXDATA.
+std::string cansend_text(const Frame& f) {
+    char buf[32];
+    int n = std::snprintf(buf, sizeof buf, "%03X#", static_cast<unsigned>(f.id));
+    for (std::size_t i = 0; i < f.len; ++i) n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), "%02X", f.data[i]);
+    return buf;
+}
+
+TEST_CASE("HIL 4: malformed frames injected with cansend are counted and ignored, and foreign identifiers never reach the host", "[hil]") {
     SocketCanHAL hal("vcan0", lockstep_config());
     CanSocket board;
     REQUIRE(board.open("vcan0").ok());
@@ -154,26 +162,33 @@ TEST_CASE("HIL 4: malformed frames injected with cansend are counted and ignored
     REQUIRE(hal.read(s).ok());
     CHECK(s.left_track_speed == Approx(0.125f).margin(1e-4));
 
-    // Injected from the command line, as a broken board would send them.
-    REQUIRE(sh("cansend vcan0 1AB#11223344") == 0);                  // unknown identifier
-    REQUIRE(sh("cansend vcan0 100#0102") == 0);                      // TRACTION_SPEED, 2 bytes instead of 4
-    REQUIRE(sh("cansend vcan0 100#FF7F0000") == 0);                  // left speed 3.2767 m/s > 0.5
-    REQUIRE(sh("cansend vcan0 161#2102000000000010") == 0);          // blob frame 1 of list 2, never announced
-    REQUIRE(sh("cansend vcan0 00000100#0000000000000000") == 0);     // extended identifier
-    REQUIRE(sh("cansend vcan0 100#R") == 0);                         // remote frame
-    // Then a status tick (no data frames): the read completes without waiting for the timeout.
-    BoardStatuses st{};
-    for (std::size_t d = 0; d < board_count; ++d) REQUIRE(board.send(encode_status(static_cast<Device>(d), 1, st[d])).ok());
+    // Injected from the command line, as a broken or foreign node would send them.
+    Frame range = encode_traction_speed(0.0f, 0.0f);
+    set_raw(range, sig(Msg::traction_speed, 0), 0x7FFF);  // 3.2767 m/s > 0.5, with a right CRC
+    seal(range, spec(Msg::traction_speed), 1);
+    Frame bad_crc = encode_traction_speed(0.1f, 0.1f);
+    seal(bad_crc, spec(Msg::traction_speed), 1);
+    bad_crc.data[0] ^= 0x01;
+    REQUIRE(sh("cansend vcan0 1AB#11223344") == 0);                  // unknown identifier: filtered by the kernel
+    REQUIRE(sh("cansend vcan0 00000100#0000000000000000") == 0);     // extended identifier: filtered
+    REQUIRE(sh("cansend vcan0 100#R") == 0);                         // remote frame: filtered
+    REQUIRE(sh("cansend vcan0 100#0102") == 0);                      // TRACTION_SPEED, 2 bytes instead of 6
+    REQUIRE(sh("cansend vcan0 " + cansend_text(range)) == 0);
+    REQUIRE(sh("cansend vcan0 " + cansend_text(bad_crc)) == 0);
+    REQUIRE(sh("cansend vcan0 161#2102000000000010") == 0);          // a blob frame whose CRC is right nowhere
+    // Then the boards' next tick: the read completes without waiting for the timeout.
+    send_tick(board, good, 1);
     const HalStatus after = hal.read(s);
-    CHECK(hal.malformed()[Malformed::unknown_id] == 1);
+    CHECK(hal.malformed()[Malformed::unknown_id] == 0);
+    CHECK(hal.malformed()[Malformed::unsupported_format] == 0);
     CHECK(hal.malformed()[Malformed::wrong_length] == 1);
     CHECK(hal.malformed()[Malformed::out_of_range] == 1);
-    CHECK(hal.malformed()[Malformed::blob_sequence] == 1);
-    CHECK(hal.malformed()[Malformed::unsupported_format] == 2);
-    // Ignored: the last good values stay, aged by one tick; nothing is stale yet.
+    CHECK(hal.malformed()[Malformed::bad_crc] == 2);
+    CHECK(hal.rx_dropped() == 0);
+    CHECK((hal.seen_flags() & host_flag_invalid_frames) != 0);
     CHECK(after.ok());
     CHECK(s.left_track_speed == Approx(0.125f).margin(1e-4));
-    CHECK(s.age_of(Device::traction) == Approx(0.1f));
+    CHECK(s.age_of(Device::traction) == 0.0f);
     CHECK(s.camera.count == 4);
     CHECK(s.camera.complete);
     CHECK(hal.deactivate().ok());

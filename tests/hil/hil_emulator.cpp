@@ -1,11 +1,12 @@
 // Hardware-in-the-loop with the board emulator (one user-mode Linux boot, vcan0..vcan2):
 //   3. a whole 3-s-bot hill-crossing trial over CAN: 3 sbot_firmware --lockstep processes and one
 //      sbot_board_emulator --lockstep give the record of hill_crossing in-process with the same
-//      seed and scenario (trajectory_hash, outcome, ticks and every other observed field);
+//      seed and scenario (trajectory_hash, outcome, ticks and every other observed field), valid;
+//      with authentication for the strategies of SWARMBOT_HIL3_AUTHENTICATE;
 //   2. candump -L records a firmware + emulator run (10 Hz clocks, no lockstep) and canmatrix
 //      decodes every frame of the log with sbot.dbc (tests/socketcan/check_dbc.py);
-//   4. the emulator killed mid-run: each firmware reports stale sensors and commands the safe
-//      stop within 3 ticks, and resumes when a new emulator comes up.
+//   4. the emulator killed mid-run: each firmware pauses its controller, reports stale sensors and
+//      commands the safe state within 3 lockstep timeouts, and resumes when a new emulator comes up.
 // Paths come from the environment: SWARMBOT_FIRMWARE, SWARMBOT_EMULATOR, SWARMBOT_HILL_CROSSING,
 // SWARMBOT_CHECK_DBC, SWARMBOT_DBC; the scenario from SWARMBOT_HIL3_* (see tests/hil/CMakeLists.txt).
 #include <catch2/catch.hpp>
@@ -27,6 +28,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hil_process.hpp"
 #include "swarmbot/hal/socketcan/can_socket.hpp"
 #include "swarmbot/hal/socketcan/codec.hpp"
 
@@ -39,83 +41,23 @@ namespace {
 
 constexpr std::size_t robots = 3;
 
-long now_ms() {
-    timespec ts{};
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1000L + ts.tv_nsec / 1000000L;
-}
-
-std::string env(const char* name) {
-    const char* v = std::getenv(name);
-    INFO(name);
-    REQUIRE(v != nullptr);
-    return v;
-}
-
-std::string temp_path(const char* stem) {
-    std::string p = std::string("/tmp/swarmbot-hil-") + stem + "-XXXXXX";
-    const int fd = mkstemp(p.data());
-    REQUIRE(fd >= 0);
-    close(fd);
-    return p;
-}
-
-// Starts argv[0] with stdout and stderr to `log` (when given).
-pid_t spawn(const std::vector<std::string>& args, const std::string& log = "") {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    if (!log.empty()) {
-        posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-        posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-    }
-    pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    INFO(args[0]);
-    REQUIRE(rc == 0);
-    return pid;
-}
-
-// Waits at most timeout_ms for `pid`; returns its exit status, or -1 after killing it.
-int wait_exit(pid_t pid, long timeout_ms) {
-    const long deadline = now_ms() + timeout_ms;
-    int status = 0;
-    while (now_ms() < deadline) {
-        const pid_t r = waitpid(pid, &status, WNOHANG);
-        if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-        usleep(10000);
-    }
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    return -1;
-}
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-nlohmann::json first_trial(const std::string& path) {
-    const nlohmann::json doc = nlohmann::json::parse(slurp(path), nullptr, false);
-    INFO(path << ": " << slurp(path));
-    REQUIRE(doc.is_object());
-    REQUIRE(doc.contains("trials"));
-    REQUIRE(doc["trials"].size() == 1);
-    return doc["trials"][0];
-}
+using hil::env;
+using hil::first_trial;
+using hil::now_ms;
+using hil::slurp;
+using hil::spawn;
+using hil::temp_path;
+using hil::wait_exit;
 
 std::vector<pid_t> start_firmware(const std::string& firmware, const std::string& strategy, const std::string& seed,
-                                  int timeout_ms, const std::string& log) {
+                                  int timeout_ms, const std::string& log, const std::vector<std::string>& keys = {}) {
     std::vector<pid_t> pids;
-    for (std::size_t k = 0; k < robots; ++k)
-        pids.push_back(spawn({firmware, "--can", "vcan" + std::to_string(k), "--strategy", strategy, "--seed", seed, "--robot",
-                              std::to_string(k), "--lockstep", "--lockstep-timeout-ms", std::to_string(timeout_ms)},
-                             log));
+    for (std::size_t k = 0; k < robots; ++k) {
+        std::vector<std::string> a = {firmware, "--can", "vcan" + std::to_string(k), "--strategy", strategy, "--seed", seed, "--robot",
+                                      std::to_string(k), "--lockstep", "--lockstep-timeout-ms", std::to_string(timeout_ms)};
+        if (!keys.empty()) a.insert(a.end(), {"--key-file", keys[k]});
+        pids.push_back(spawn(a, log));
+    }
     return pids;
 }
 
@@ -178,9 +120,16 @@ void compare_trial(const std::string& strategy) {
     INFO("in-process: " << expected.dump());
 
     const std::string fw_log = temp_path("firmware"), emu_log = temp_path("emulator"), over_can = temp_path("overcan");
-    // A generous lockstep timeout: a timed-out read would tick a controller on old data.
-    const std::vector<pid_t> fw = start_firmware(firmware, strategy, seed, 5000, fw_log);
+    // The strategies of SWARMBOT_HIL3_AUTHENTICATE run with authentication on: the same record.
+    const std::string authenticate = std::getenv("SWARMBOT_HIL3_AUTHENTICATE") ? std::getenv("SWARMBOT_HIL3_AUTHENTICATE") : "";
+    const bool auth = ("," + authenticate + ",").find("," + strategy + ",") != std::string::npos;
+    const std::vector<std::string> keys = auth ? hil::key_files(robots) : std::vector<std::string>{};
+    INFO("authentication " << (auth ? "on" : "off"));
+    // A lockstep timeout long enough that a loaded machine does not make the firmware pause
+    // (a pause changes nothing, it only costs time).
+    const std::vector<pid_t> fw = start_firmware(firmware, strategy, seed, 5000, fw_log, keys);
     std::vector<std::string> em = {emulator, "--can", "vcan0,vcan1,vcan2", "--lockstep", "--strategy", strategy, "--json", over_can};
+    if (auth) em.insert(em.end(), {"--key-files", keys[0] + "," + keys[1] + "," + keys[2]});
     em.insert(em.end(), world.begin(), world.end());
     // The emulator's deadline grows with the trial: under Valgrind memcheck (hil_memcheck) a
     // tick takes up to about 250 ms in user-mode Linux on a loaded 2-core machine.
@@ -193,7 +142,7 @@ void compare_trial(const std::string& strategy) {
     REQUIRE(rc == 0);
     const nlohmann::json got = first_trial(over_can);
     INFO("over CAN: " << got.dump());
-    WARN("HIL 3 (" << strategy << ", seed " << seed << "): " << got["ticks"] << " ticks over CAN in " << wall_ms << " ms wall, "
+    WARN("HIL 3 (" << strategy << ", seed " << seed << (auth ? ", authenticated" : "") << "): " << got["ticks"] << " ticks over CAN in " << wall_ms << " ms wall, "
                    << (got["success"] == true ? std::string("success") : got["failure"].get<std::string>()) << ", hash "
                    << got["trajectory_hash"].get<std::string>());
     CHECK(got["trajectory_hash"] == expected["trajectory_hash"]);
@@ -207,7 +156,11 @@ void compare_trial(const std::string& strategy) {
     }
     const nlohmann::json doc = nlohmann::json::parse(slurp(over_can));
     CHECK(doc["emulator"]["late_host_ticks"] == 0);
+    CHECK(got["valid"] == true);
+    CHECK(got["invalid"] == nlohmann::json::array());
+    CHECK(expected["valid"] == true);  // in-process records are valid
     for (const auto& p : {in_process, fw_log, emu_log, over_can}) unlink(p.c_str());
+    for (const auto& p : keys) unlink(p.c_str());
 }
 
 }  // namespace
@@ -281,13 +234,13 @@ TEST_CASE("HIL 4: the emulator killed mid-run: every firmware safe-stops within 
         const auto& e = logs[k].entries;
         std::size_t stop = e.size();
         for (std::size_t i = before[k]; i < e.size(); ++i)
-            if (e[i].state == HostState::safe_stop) {
+            if (e[i].state == HostState::stalled) {
                 stop = i;
                 break;
             }
         REQUIRE(stop < e.size());
-        // Every tick since the last whole board tick answers that tick again (lockstep): count
-        // the host's ticks since its answer to it, up to the safe stop.
+        // Every lockstep timeout since the last whole board tick names that tick again (waiting,
+        // then stalled): count the host's messages since its answer to it, up to the stall.
         std::size_t same = 0;
         for (std::size_t i = stop + 1; i-- > 0 && e[i].tick == e[stop].tick && e[i].state != HostState::inactive;) ++same;
         const std::size_t ticks_without_data = same - 1;
@@ -295,7 +248,7 @@ TEST_CASE("HIL 4: the emulator killed mid-run: every firmware safe-stops within 
                                                               << (e[stop].at_ms - killed_at) << " ms after the kill");
         CHECK(ticks_without_data >= 1);
         CHECK(ticks_without_data <= 3);
-        for (std::size_t i = stop; i < e.size(); ++i) CHECK(e[i].state == HostState::safe_stop);  // stays stopped
+        for (std::size_t i = stop; i < e.size(); ++i) CHECK(e[i].state == HostState::stalled);  // stays stopped
     }
     {
         const std::string fl = slurp(fw_log);

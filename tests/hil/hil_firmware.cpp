@@ -1,7 +1,8 @@
 // HIL 4 (fault part with the firmware): sbot_firmware runs on vcan0 in lockstep while this test
-// plays the boards. When the boards fall silent (an emulator killed), the firmware commands
-// the safe stop within 3 ticks; when boards come back (a new emulator, ticks from 0 again) it
-// resumes; SIGTERM ends it cleanly after commanding the safe state.
+// plays the boards. When the boards fall silent (an emulator killed), the firmware pauses its
+// controller and commands the safe state within 3 lockstep timeouts (HOST_STATUS stalled); when
+// boards come back (a new emulator, ticks from 0 again, booting) it resumes; SIGTERM ends it
+// cleanly after commanding the safe state.
 // HIL 2 (with this test playing the boards): `candump -L` records the whole run, and canmatrix
 // decodes every frame of the log with sbot.dbc (no unknown identifier, lengths and ranges
 // right), through tests/socketcan/check_dbc.py.
@@ -54,10 +55,14 @@ HostTick next_host_tick(CanSocket& s, CommandDecoder& d, int timeout_ms) {
     return {};
 }
 
-// Feeds board tick `t` and waits for the firmware's answer in state `want`.
-HostTick feed_and_wait(CanSocket& board, CommandDecoder& d, const SensorSnapshot& s, std::uint16_t t, HostState want) {
+// Feeds board tick `t` (the boards' first after a start: `booting`) and waits for the firmware's
+// answer in state `want`.
+HostTick feed_and_wait(CanSocket& board, CommandDecoder& d, const SensorSnapshot& s, std::uint16_t t, HostState want, bool booting = false) {
     SensorFrames frames{};
-    const std::size_t n = encode_sensor_frames(s, t, BoardStatuses{}, frames);
+    BoardStatuses st{};
+    if (booting)
+        for (auto& b : st) b.state = BoardState::booting;
+    const std::size_t n = encode_sensor_frames(s, t, st, frames);
     for (std::size_t i = 0; i < n; ++i) REQUIRE(board.send(frames[i]).ok());
     for (int k = 0; k < 20; ++k) {
         const HostTick h = next_host_tick(board, d, 2000);
@@ -119,12 +124,14 @@ TEST_CASE("HIL 4 and 2: the firmware safe-stops within 3 ticks of silent boards,
         REQUIRE(h.received);
     }
 
-    // The boards fall silent: the third tick without data at the latest is a safe stop.
+    // The boards fall silent: the firmware waits (its controller paused), and the third lockstep
+    // timeout without a tick at the latest is a stall with the safe state commanded.
     int ticks_to_safe = 0;
     for (int k = 1; k <= 6; ++k) {
         h = next_host_tick(board, d, 2000);
         REQUIRE(h.received);
-        if (h.state == HostState::safe_stop) {
+        CHECK(h.tick == 9);  // it names the tick answered last
+        if (h.state == HostState::stalled) {
             ticks_to_safe = k;
             break;
         }
@@ -137,13 +144,13 @@ TEST_CASE("HIL 4 and 2: the firmware safe-stops within 3 ticks of silent boards,
     for (int k = 0; k < 3; ++k) {
         h = next_host_tick(board, d, 2000);
         REQUIRE(h.received);
-        CHECK(h.state == HostState::safe_stop);
+        CHECK(h.state == HostState::stalled);
         CHECK(is_safe(h.commands));
     }
 
-    // A new emulator comes up, counting from tick 0 again: the firmware resumes.
+    // A new emulator comes up, counting from tick 0 again (booting): the firmware resumes.
     for (std::uint16_t t = 0; t < 5; ++t) {
-        h = feed_and_wait(board, d, s, t, HostState::active);
+        h = feed_and_wait(board, d, s, t, HostState::active, t == 0);
         REQUIRE(h.received);
     }
 

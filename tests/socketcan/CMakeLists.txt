@@ -7,7 +7,7 @@ swarmbot_warnings(can_tool)
 set_target_properties(can_tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
 
 swarmbot_catch_test(test_socketcan LABEL unit
-  SOURCES test_codec.cpp test_can_error.cpp test_snapshot_assembler.cpp test_socketcan_hal.cpp test_resolution.cpp
+  SOURCES test_codec.cpp test_can_error.cpp test_snapshot_assembler.cpp test_socketcan_hal.cpp test_resolution.cpp test_e2e.cpp
   LIBS swarmbot::hal_socketcan swarmbot::hal_mock)
 target_include_directories(test_socketcan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -37,4 +37,9 @@ set_tests_properties(bench_can PROPERTIES LABELS bench TIMEOUT 120)
 if(TARGET sbot_board_emulator)
   add_test(NAME sbot_board_emulator_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/emulator_cli.sh $<TARGET_FILE:sbot_board_emulator>)
   set_tests_properties(sbot_board_emulator_cli PROPERTIES LABELS unit)
+endif()
+# sbot_firmware likewise (negative, overflowing and over-long values exit 2 instead of wrapping).
+if(TARGET sbot_firmware)
+  add_test(NAME sbot_firmware_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_cli.sh $<TARGET_FILE:sbot_firmware>)
+  set_tests_properties(sbot_firmware_cli PROPERTIES LABELS unit)
 endif()

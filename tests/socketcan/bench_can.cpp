@@ -35,11 +35,16 @@ int main(int argc, char** argv) {
         }
     }
 
-    std::printf("bus load per robot per %.0f ms tick at %.0f kbit/s (worst-case bit stuffing):\n", tick_period_s * 1e3, can_bitrate_bps / 1e3);
+    std::printf("bus load per robot per %.0f ms tick at %.0f kbit/s (worst-case bit stuffing; every frame with its E2E counter\n"
+                "and CRC, the status frames and HOST_STATUS with their 24-bit authentication codes, 0 when authentication is off):\n",
+                tick_period_s * 1e3, can_bitrate_bps / 1e3);
     for (std::size_t blobs : {std::size_t{0}, std::size_t{8}, max_blobs}) {
         const BusLoad b = bus_load_per_tick(blobs);
-        std::printf("  %2zu blobs: %2u frames, %5u bits nominal, %5u bits worst case = %.2f%% of the bus (goal <= %.0f%%)\n", blobs,
-                    b.frames, b.bits_nominal, b.bits_worst, 100.0 * b.load_worst(can_bitrate_bps, tick_period_s), 100.0 * bus_load_goal);
+        const double load = 100.0 * b.load_worst(can_bitrate_bps, tick_period_s);
+        const double codes = 100.0 * b.bits_worst_mac / (can_bitrate_bps * tick_period_s);
+        std::printf("  %2zu blobs: %2u frames, %5u bits nominal, %5u bits worst case = %.2f%% of the bus (goal <= %.0f%%); "
+                    "of which authentication codes %u bits = %.2f%%\n",
+                    blobs, b.frames, b.bits_nominal, b.bits_worst, load, 100.0 * bus_load_goal, b.bits_worst_mac, codes);
     }
 
     // Inputs prepared up front so that only the codec is timed.
@@ -65,7 +70,7 @@ int main(int argc, char** argv) {
         const std::size_t v = static_cast<std::size_t>(t) % variants;
         // host: encode commands; board side: decode them
         const CommandFrames cf = encode_commands(cmds[v], static_cast<std::uint16_t>(t), HostState::active);
-        for (const Frame& f : cf) sink += board.feed(f);
+        for (const Frame& f : cf) sink += static_cast<std::uint64_t>(board.feed(f));
         // boards: encode a tick of sensor data; host: assemble the snapshot
         const std::size_t n = encode_sensor_frames(snaps[v], static_cast<std::uint16_t>(t), BoardStatuses{}, frames);
         for (std::size_t i = 0; i < n; ++i) sink += static_cast<std::uint64_t>(host.feed(frames[i]));
@@ -79,7 +84,7 @@ int main(int argc, char** argv) {
                 "(%ld ticks, %.1f frames per tick)\n",
                 max_blobs, ns / static_cast<double>(ticks), ns / static_cast<double>(frames_total), ticks,
                 static_cast<double>(frames_total) / static_cast<double>(ticks));
-    if (host.malformed().total() != 0 || board.malformed().total() != 0) {
+    if (host.malformed().total() != 0 || host.rejected().total() != 0 || board.malformed().total() != 0 || board.rejected().total() != 0) {
         std::fprintf(stderr, "bench_can: the codec rejected its own frames\n");
         return 1;
     }

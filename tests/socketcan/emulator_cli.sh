@@ -2,17 +2,8 @@
 # sbot_board_emulator's command line: every bad argument exits 2 with one line on stderr that
 # names it; --help exits 0; an interface that does not exist exits 1 with a clear message.
 #   emulator_cli.sh PATH/TO/sbot_board_emulator
-emu="$1"
-fail=0
-expect() {  # expect STATUS WORD ARGS...: exit status STATUS, one stderr line containing WORD
-    want="$1"; word="$2"; shift 2
-    err=$("$emu" "$@" 2>&1 >/dev/null); rc=$?
-    lines=$(printf '%s\n' "$err" | grep -c .)
-    if [ "$rc" != "$want" ] || [ "$lines" != 1 ] || ! printf '%s' "$err" | grep -q -- "$word"; then
-        echo "FAIL: sbot_board_emulator $*: status $rc (want $want), stderr: $err"
-        fail=1
-    fi
-}
+prog="$1"
+. "$(dirname "$0")/cli_expect.sh"
 expect 2 "--can" 
 expect 2 "--hill-slope" --can vcan0 --hill-slope 60
 expect 2 "--hill-slope" --can vcan0 --hill-slope nan
@@ -27,9 +18,12 @@ expect 2 "--can" --can vcan0,vcan0
 expect 2 "--strategy" --can vcan0 --strategy fast
 expect 2 "--json" --can vcan0 --json /nonexistent-dir/x.json
 expect 2 "--lockstep-timeout-ms" --can vcan0 --lockstep-timeout-ms 0
+expect 2 "--key-files" --can vcan0,vcan1 --key-files /nonexistent/k0
+expect 2 "--key-files" --can vcan0 --key-files /nonexistent/k0
+expect 2 "--allow-invalid" --can vcan0 --allow-invalid=maybe
 expect 2 "--bogus" --can vcan0 --bogus
 expect 2 "stray" --can vcan0 stray
 expect 1 "swbnosuch0" --can swbnosuch0 --time-limit 1
-"$emu" --help | grep -q -- "--lockstep" || { echo "FAIL: --help does not list --lockstep"; fail=1; }
+"$prog" --help | grep -q -- "--lockstep" || { echo "FAIL: --help does not list --lockstep"; fail=1; }
 [ $fail = 0 ] && echo "sbot_board_emulator: every bad argument rejected with one line"
 exit $fail

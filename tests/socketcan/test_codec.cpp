@@ -13,18 +13,19 @@ using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
 TEST_CASE("signals pack and unpack at any bit position, signed and unsigned", "[codec]") {
-    const SignalSpec& bearing_a = sig(Msg::camera_blob, 3);  // 13-bit signed at bit 10
+    const SignalSpec& bearing_a = sig(Msg::camera_blob, 2);  // 13-bit signed at bit 6
+    REQUIRE(bearing_a.name == "BearingA");
     Frame f = empty_frame(Msg::camera_blob);
     for (std::int64_t raw : {-3927, -1, 0, 1, 2047, 3927}) {
         set_raw(f, bearing_a, raw);
         CHECK(get_raw(f, bearing_a) == raw);
     }
     // Neighbouring signals are untouched.
-    set_raw(f, sig(Msg::camera_blob, 2), 3);
-    set_raw(f, sig(Msg::camera_blob, 4), 2047);
+    set_raw(f, sig(Msg::camera_blob, 1), 3);
+    set_raw(f, sig(Msg::camera_blob, 3), 2047);
     set_raw(f, bearing_a, -1);
-    CHECK(get_raw(f, sig(Msg::camera_blob, 2)) == 3);
-    CHECK(get_raw(f, sig(Msg::camera_blob, 4)) == 2047);
+    CHECK(get_raw(f, sig(Msg::camera_blob, 1)) == 3);
+    CHECK(get_raw(f, sig(Msg::camera_blob, 3)) == 2047);
     CHECK(get_raw(f, bearing_a) == -1);
 }
 
@@ -32,7 +33,7 @@ TEST_CASE("raw limits follow the physical ranges", "[codec]") {
     const SignalSpec& left = sig(Msg::traction_cmd, 0);
     CHECK(raw_min(left) == -5000);
     CHECK(raw_max(left) == 5000);
-    const SignalSpec& dist = sig(Msg::camera_blob, 4);
+    const SignalSpec& dist = sig(Msg::camera_blob, 3);
     CHECK(raw_max(dist) == 2000);
     CHECK(physical_from_raw(dist, raw_max(dist)) == Approx(0.6));
     const SignalSpec& prox = sig(Msg::proximity_a, 0);
@@ -46,7 +47,7 @@ TEST_CASE("encoding saturates to the signal's range and maps NaN to zero", "[cod
     c.turret_rotation_speed = std::nanf("");
     const CommandFrames frames = encode_commands(c, 7, HostState::active);
     CommandDecoder d;
-    for (const auto& f : frames) CHECK(d.feed(f));
+    for (const auto& f : frames) CHECK(d.feed(f) != CommandFeed::rejected);
     CHECK(d.commands().left_track_speed == Approx(speed_limit));
     CHECK(d.commands().right_track_speed == Approx(-speed_limit));
     CHECK(d.commands().turret_rotation_speed == 0.0f);
@@ -63,7 +64,7 @@ TEST_CASE("commands round trip through the frames", "[codec]") {
         CommandDecoder d;
         for (const auto& f : frames) {
             REQUIRE(classify(f).valid);
-            REQUIRE(d.feed(f));
+            REQUIRE(d.feed(f) != CommandFeed::rejected);
         }
         const ActuatorCommands& r = d.commands();
         CHECK(std::abs(r.left_track_speed - c.left_track_speed) <= speed_factor / 2 + 1e-6);
@@ -119,6 +120,7 @@ TEST_CASE("sensor data round trips through the frames into a snapshot", "[codec]
 
 TEST_CASE("classify rejects malformed frames by kind", "[codec]") {
     Frame good = encode_traction_speed(0.1f, -0.1f);
+    seal(good, spec(Msg::traction_speed), 3);
     REQUIRE(classify(good).valid);
 
     Frame shorter = good;
@@ -131,6 +133,8 @@ TEST_CASE("classify rejects malformed frames by kind", "[codec]") {
 
     Frame range = good;
     set_raw(range, sig(Msg::traction_speed, 0), 6000);  // 0.6 m/s > 0.5
+    CHECK(classify(range).why == Malformed::bad_crc);  // changed after sealing
+    seal(range, spec(Msg::traction_speed), 3);
     CHECK(classify(range).why == Malformed::out_of_range);
 
     Frame ext = good;
@@ -145,6 +149,7 @@ TEST_CASE("classify rejects malformed frames by kind", "[codec]") {
 
     Frame gripper = empty_frame(Msg::gripper_cmd);
     set_raw(gripper, sig(Msg::gripper_cmd, 0), 3);  // no such gripper command
+    seal(gripper, spec(Msg::gripper_cmd), 0);
     CHECK(classify(gripper).why == Malformed::out_of_range);
 }
 
@@ -177,4 +182,7 @@ TEST_CASE("bus load from the table matches the frames the codec actually produce
     CHECK(load.bits_worst == bits);
     CHECK(load.load_worst(can_bitrate_bps, tick_period_s) <= bus_load_goal);
     CHECK(bus_load_per_tick(0).frames == load.frames - max_blob_frames);
+    // The codes' bytes: 3 per status frame and in HOST_STATUS, each byte 8 bits and 2 stuff bits
+    // in the worst case.
+    CHECK(load.bits_worst_mac == (board_count + 1) * 3 * 10);
 }

@@ -64,7 +64,7 @@ SensorSnapshot over_can(const SensorSnapshot& s) {
 
 ActuatorCommands over_can(const ActuatorCommands& c) {
     CommandDecoder d;
-    for (const Frame& f : encode_commands(c, 3, HostState::active)) REQUIRE(d.feed(f));
+    for (const Frame& f : encode_commands(c, 3, HostState::active)) REQUIRE(d.feed(f) != CommandFeed::rejected);
     return d.commands();
 }
 
@@ -139,7 +139,7 @@ TEST_CASE("resolution: steps and ranges are the protocol's", "[socketcan][resolu
     CHECK(resolution::quantise_bearing(resolution::angle, 3.14158f) == Approx(3.1415f).margin(1e-6));
     CHECK(resolution::quantise(resolution::blob_distance, 0.7f) == Approx(0.6f).margin(1e-6));
     CHECK(raw_max(spec(Msg::turret_angle).signals[0]) == 31415);
-    CHECK(raw_max(spec(Msg::camera_blob).signals[3]) == 3926);
+    CHECK(raw_max(*find_signal(spec(Msg::camera_blob), "BearingA")) == 3926);
 }
 
 TEST_CASE("resolution: MockHAL at the boards' resolution reads and commands what crosses the bus", "[socketcan][resolution][mock]") {

@@ -18,10 +18,12 @@
 #include <string>
 #include <system_error>
 #include <type_traits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "swarmbot/experiment/trial.hpp"
+#include "swarmbot/experiment/validity.hpp"
 
 namespace swarmbot::experiment {
 
@@ -113,6 +115,10 @@ inline record_json trial_record_to_json(const TrialRecord& r) {
     j["ticks"] = r.ticks;
     j["trajectory_hash"] = hash_hex(r.trajectory_hash);
     j["retreat_cycles"] = r.retreat_cycles;
+    j["valid"] = r.valid;
+    j["invalid"] = record_json::array();
+    for (std::size_t i = 0; i < invalidity_count; ++i)
+        if (r.invalid & (1u << i)) j["invalid"].push_back(invalidity_names[i]);
     if (r.error != nullptr) j["error"] = r.error;
     return j;
 }
@@ -161,6 +167,15 @@ inline std::optional<std::string> trial_record_from_json(const record_json& j, T
         const auto [end, ec] = std::from_chars(h.data() + 2, h.data() + h.size(), r.trajectory_hash, 16);
         if (ec != std::errc{} || end != h.data() + h.size()) return "trajectory_hash is not 0x and 16 hex digits";
         r.retreat_cycles = integer_from<int>(j.at("retreat_cycles"), "retreat_cycles");
+        if (const auto v = j.find("valid"); v != j.end()) r.valid = v->get<bool>();  // absent in files before validity
+        if (const auto list = j.find("invalid"); list != j.end()) {
+            for (const auto& name : list->get<std::vector<std::string>>()) {
+                const auto reason = parse_invalidity(name);
+                if (!reason) return "unknown invalidity reason " + quoted_for_message(name);
+                r.invalid |= invalidity_bit(*reason);
+            }
+        }
+        if (r.valid != (r.invalid == 0)) return "inconsistent valid and invalid";
         out = r;
         return std::nullopt;
     } catch (const std::exception& e) {

@@ -13,6 +13,7 @@
 
 #include "swarmbot/controller.hpp"
 #include "swarmbot/experiment/scenario.hpp"
+#include "swarmbot/experiment/validity.hpp"
 #include "swarmbot/hal/mock/mock.hpp"
 
 namespace swarmbot::experiment {
@@ -44,6 +45,8 @@ struct TrialRecord {
     std::uint64_t trajectory_hash = 0;
     int retreat_cycles = 0;           // connected coordination: the lead's retreat-and-rotate cycles
     const char* error = nullptr;      // invalid scenario: which world parameter and why
+    bool valid = true;                // the record describes the trial (validity.hpp): in-process always
+    std::uint32_t invalid = 0;        // why not: Invalidity bits
 };
 
 // One frame of a replay: everything drawn for one s-bot at one tick.

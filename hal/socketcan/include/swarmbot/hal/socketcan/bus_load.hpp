@@ -26,11 +26,16 @@ struct BusLoad {
     std::uint32_t frames = 0;
     std::uint32_t bits_nominal = 0;  // without stuff bits
     std::uint32_t bits_worst = 0;    // worst-case stuffing
+    // Of bits_worst: what the authentication codes' bytes cost (the frames without their AuthMac
+    // bytes would be that much shorter; the codes are in the frames whether authentication is on
+    // or not, 0 when it is off).
+    std::uint32_t bits_worst_mac = 0;
     constexpr double load_worst(double bitrate_bps, double tick_s) const { return bits_worst / (bitrate_bps * tick_s); }
 };
 
 // Per robot per tick with `blobs` camera blobs (each message sent once per cycle, except
-// CAMERA_BLOB, sent ceil(blobs / 2) times).
+// CAMERA_BLOB, sent ceil(blobs / 2) times). Re-sent ticks (lockstep healing) come on top, only
+// after a loss.
 constexpr BusLoad bus_load_per_tick(std::size_t blobs) {
     BusLoad b;
     for (const auto& m : messages) {
@@ -39,13 +44,15 @@ constexpr BusLoad bus_load_per_tick(std::size_t blobs) {
         b.frames += times;
         b.bits_nominal += times * frame_bits_nominal(m.dlc);
         b.bits_worst += times * frame_bits_worst(m.dlc);
+        for (const auto& s : m.signals)
+            if (s.name == "AuthMac") b.bits_worst_mac += times * (frame_bits_worst(m.dlc) - frame_bits_worst(m.dlc - s.length / 8u));
     }
     return b;
 }
 
 inline constexpr double can_bitrate_bps = 1e6;
 inline constexpr double tick_period_s = 0.1;
-inline constexpr double bus_load_goal = 0.10;  // at most 10% of the bus at 10 Hz
+inline constexpr double bus_load_goal = 0.05;  // at most 5% of the bus per robot at 10 Hz
 static_assert(bus_load_per_tick(max_blobs).load_worst(can_bitrate_bps, tick_period_s) <= bus_load_goal,
               "the s-bot protocol exceeds its bus-load budget");
 

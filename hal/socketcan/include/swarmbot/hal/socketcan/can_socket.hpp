@@ -18,16 +18,20 @@
 
 #include "swarmbot/hal/socketcan/can_error.hpp"
 #include "swarmbot/hal/socketcan/frame.hpp"
+#include "swarmbot/hal/socketcan/protocol.hpp"
 
 namespace swarmbot::socketcan {
 
 // A receive filter: a frame passes when (frame_id & mask) == (id & mask). With `invert` it
-// passes when that does not hold. Matches standard and extended identifiers alike.
+// passes when that does not hold. Matches standard and extended identifiers alike, and remote
+// frames, unless `standard_data_only`.
 struct CanFilter {
     std::uint32_t id = 0;
     std::uint32_t mask = 0;
     bool invert = false;
+    bool standard_data_only = false;
 };
+inline constexpr std::size_t max_can_filters = 32;
 
 enum class RxKind : std::uint8_t { frame, error_frame, timeout, failure };
 
@@ -65,17 +69,19 @@ CanError send_with_retry(TrySend&& try_send, Wait&& wait, int retries, int wait_
 class CanSocket {
 public:
     static constexpr int enobufs_retries = 3;  // after the first attempt
+    static constexpr int rx_buffer_bytes = 1 << 20;  // receive queue asked for (SO_RCVBUFFORCE), deeper than the kernel default
     static constexpr int enobufs_wait_ms = 2;
 
     CanSocket() = default;
     CanSocket(const CanSocket&) = delete;
     CanSocket& operator=(const CanSocket&) = delete;
-    CanSocket(CanSocket&& o) noexcept : fd_(o.fd_), name_(o.name_) { o.fd_ = -1; }
+    CanSocket(CanSocket&& o) noexcept : fd_(o.fd_), name_(o.name_), dropped_(o.dropped_) { o.fd_ = -1; }
     CanSocket& operator=(CanSocket&& o) noexcept {
         if (this != &o) {
             close();
             fd_ = o.fd_;
             name_ = o.name_;
+            dropped_ = o.dropped_;
             o.fd_ = -1;
         }
         return *this;
@@ -107,12 +113,19 @@ public:
             return CanError::of(errno_kind(err), err);
         }
         const can_err_mask_t err_mask = CAN_ERR_MASK;
-        if (::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) < 0) {
+        const int on = 1;  // every receive then reports how many frames the socket's queue dropped
+        if (::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) < 0 ||
+            ::setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) < 0) {
             const int err = errno;
             ::close(fd);
             return CanError::of(CanErrorKind::io_error, err);
         }
+        // A deeper receive queue than the default where the process may have one (CAP_NET_ADMIN):
+        // a receiver descheduled for a while drops fewer frames. Without it, the default.
+        const int depth = rx_buffer_bytes;
+        (void)::setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &depth, sizeof depth);
         fd_ = fd;
+        dropped_ = 0;
         return {};
     }
 
@@ -124,15 +137,18 @@ public:
     bool is_open() const { return fd_ >= 0; }
     int fd() const { return fd_; }
     const char* interface_name() const { return name_.data(); }
+    // Frames the kernel dropped because this socket's receive queue was full (SO_RXQ_OVFL), as
+    // of the latest frame received.
+    std::uint32_t rx_dropped() const { return dropped_; }
 
     // Replaces the receive filters (an empty list receives nothing but error frames).
     CanError set_filters(std::span<const CanFilter> filters) {
         if (fd_ < 0) return CanError::of(CanErrorKind::io_error, EBADF);
-        std::array<can_filter, 16> raw{};
+        std::array<can_filter, max_can_filters> raw{};
         if (filters.size() > raw.size()) return CanError::of(CanErrorKind::io_error, EINVAL);
         for (std::size_t i = 0; i < filters.size(); ++i) {
             raw[i].can_id = filters[i].id | (filters[i].invert ? CAN_INV_FILTER : 0u);
-            raw[i].can_mask = filters[i].mask;
+            raw[i].can_mask = filters[i].mask | (filters[i].standard_data_only ? (CAN_EFF_FLAG | CAN_RTR_FLAG) : 0u);
         }
         if (::setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, raw.data(), static_cast<socklen_t>(filters.size() * sizeof(can_filter))) < 0)
             return CanError::of(CanErrorKind::io_error, errno);
@@ -237,10 +253,18 @@ private:
     RxResult receive_impl(Frame& out, int timeout_ms) {
         if (fd_ < 0) return {RxKind::failure, CanError::of(CanErrorKind::interface_down, EBADF)};
         can_frame raw{};
+        iovec iov{&raw, sizeof raw};
+        alignas(cmsghdr) std::array<char, CMSG_SPACE(sizeof(std::uint32_t))> control{};
+        msghdr msg{};
+        msg.msg_iov = &iov;
+        msg.msg_iovlen = 1;
         auto recv_now = [&] {
             ssize_t r;
-            do r = ::recv(fd_, &raw, sizeof raw, MSG_DONTWAIT);
-            while (r < 0 && errno == EINTR);
+            do {
+                msg.msg_control = control.data();
+                msg.msg_controllen = control.size();
+                r = ::recvmsg(fd_, &msg, MSG_DONTWAIT);
+            } while (r < 0 && errno == EINTR);
             return r;
         };
         // A queued frame is read at once: one system call per frame while a tick's frames
@@ -262,6 +286,8 @@ private:
             return {RxKind::failure, CanError::of(errno_kind(errno), errno)};
         }
         if (n != static_cast<ssize_t>(sizeof raw)) return {RxKind::failure, CanError::of(CanErrorKind::io_error, EIO)};
+        for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c))
+            if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) std::memcpy(&dropped_, CMSG_DATA(c), sizeof dropped_);
         out = Frame{};
         out.error = (raw.can_id & CAN_ERR_FLAG) != 0;
         out.extended = !out.error && (raw.can_id & CAN_EFF_FLAG) != 0;
@@ -286,6 +312,18 @@ public:
 private:
     int fd_ = -1;
     std::array<char, IFNAMSIZ> name_{};
+    std::uint32_t dropped_ = 0;
 };
+
+// Receive filters that pass exactly the protocol's messages (standard data frames), one per
+// identifier: everything else on the bus (unused identifiers, extended and remote frames) is
+// dropped by the kernel before it costs the receiver anything. Both directions pass, so that the
+// host sees another host's frames and the boards another board's.
+inline std::array<CanFilter, message_count> protocol_filters() {
+    std::array<CanFilter, message_count> f{};
+    for (std::size_t i = 0; i < message_count; ++i) f[i] = CanFilter{messages[i].id, CAN_SFF_MASK, false, true};
+    return f;
+}
+static_assert(message_count <= max_can_filters);
 
 }  // namespace swarmbot::socketcan

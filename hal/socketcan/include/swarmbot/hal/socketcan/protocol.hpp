@@ -11,7 +11,9 @@
 //   0x010..0x01F  host -> boards: commands, then HOST_STATUS last (closes the host's tick)
 //   0x100..0x1FF  boards -> host: sensor data, one block of 16 identifiers per board
 //   0x701..0x707  boards -> host: heartbeat/status with error flags (CANopen-like 0x700+node),
-//                 each board sends it after its data, so it closes the board's tick
+//                 each board sends it before its data: it opens the board's tick (whole tick
+//                 number, error flags, authentication code); the data frames carry the tick
+//                 modulo 16
 
 #include <array>
 #include <cstddef>
@@ -52,7 +54,7 @@ struct ValueName {
 
 inline constexpr std::array<ValueName, 4> colour_values{{{0, "off"}, {1, "red"}, {2, "green"}, {3, "blue"}}};
 inline constexpr std::array<ValueName, 3> gripper_command_values{{{0, "hold"}, {1, "open"}, {2, "close"}}};
-inline constexpr std::array<ValueName, 3> host_state_values{{{0, "inactive"}, {1, "active"}, {2, "safe_stop"}}};
+inline constexpr std::array<ValueName, 5> host_state_values{{{0, "inactive"}, {1, "active"}, {2, "safe_stop"}, {3, "waiting"}, {4, "stalled"}}};
 inline constexpr std::array<ValueName, 4> board_state_values{{{0, "booting"}, {1, "operational"}, {2, "safe_state"}, {3, "fault"}}};
 inline constexpr std::array<ValueName, 2> flag_values{{{0, "clear"}, {1, "set"}}};
 
@@ -97,18 +99,44 @@ inline constexpr double blob_distance_factor = res::blob_distance.factor;  // m 
 inline constexpr double blob_distance_limit = res::blob_distance.max;      // m
 inline constexpr double aperture_factor = res::aperture.factor;   // rad per bit
 
+// End-to-end protection (as AUTOSAR's E2E profiles do for automotive CAN) and authentication
+// fields, the same in every message that has them:
+//   Counter  the tick the frame belongs to, modulo 16 (the status frames and HOST_STATUS carry
+//            the whole 16-bit tick instead): a frame of another tick is rejected, and a second,
+//            different copy of a frame within one tick reveals a second sender;
+//   Crc      CRC-8 (SAE J1850) over the data identifier (the CAN identifier; for CAMERA_BLOB also
+//            the frame's index in its list, which is not sent) and every other byte of the frame;
+//   AuthMac  (status frames and HOST_STATUS) a 24-bit message authentication code over the
+//            sender's frames of the tick and the tick, with the robot's key; 0 when
+//            authentication is off (authentication.hpp).
+constexpr SignalSpec counter_at(std::uint8_t start) {
+    return {"Counter", start, 4, false, 1.0, 0.0, 0.0, 15.0, "",
+            "E2E counter: the tick this frame belongs to, modulo 16 (the tick of the status frame that opened it)"};
+}
+constexpr SignalSpec crc_at(std::uint8_t start) {
+    return {"Crc", start, 8, false, 1.0, 0.0, 0.0, 255.0, "",
+            "E2E CRC-8 (SAE J1850) over the data identifier and every other byte of the frame"};
+}
+constexpr SignalSpec mac_at(std::uint8_t start) {
+    return {"AuthMac", start, 24, false, 1.0, 0.0, 0.0, 16777215.0, "",
+            "Authentication code (SipHash-2-4 with the robot's key, truncated) over the sender's frames of this tick; 0 when authentication is off"};
+}
+
 // Commands (host -> boards)
-inline constexpr std::array<SignalSpec, 2> traction_cmd_signals{{
+inline constexpr std::array<SignalSpec, 4> traction_cmd_signals{{
     {"LeftSpeedCmd", 0, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Commanded speed of the left track, positive forward along the tracks' heading"},
     {"RightSpeedCmd", 16, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Commanded speed of the right track"},
+    counter_at(32), crc_at(40),
 }};
-inline constexpr std::array<SignalSpec, 1> turret_cmd_signals{{
+inline constexpr std::array<SignalSpec, 3> turret_cmd_signals{{
     {"TurretRotationCmd", 0, 16, true, res::turret_rate.factor, 0.0, -turret_rate_limit, turret_rate_limit, "rad/s", "Commanded rotation speed of the tracks relative to the turret, counter-clockwise positive"},
+    counter_at(16), crc_at(24),
 }};
-inline constexpr std::array<SignalSpec, 1> gripper_cmd_signals{{
-    {"GripperCmd", 0, 8, false, 1.0, 0.0, 0.0, 2.0, "", "Gripper command: hold (no new order: a close or open under way goes on), open, or close", gripper_command_values},
+inline constexpr std::array<SignalSpec, 3> gripper_cmd_signals{{
+    {"GripperCmd", 0, 4, false, 1.0, 0.0, 0.0, 2.0, "", "Gripper command: hold (no new order: a close or open under way goes on), open, or close", gripper_command_values},
+    counter_at(4), crc_at(8),
 }};
-inline constexpr std::array<SignalSpec, 8> led_cmd_signals{{
+inline constexpr std::array<SignalSpec, 10> led_cmd_signals{{
     {"Led0", 0, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 0 (gripper direction)", colour_values},
     {"Led1", 2, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 1 (45 deg counter-clockwise)", colour_values},
     {"Led2", 4, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 2 (90 deg)", colour_values},
@@ -117,75 +145,88 @@ inline constexpr std::array<SignalSpec, 8> led_cmd_signals{{
     {"Led5", 10, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 5 (225 deg)", colour_values},
     {"Led6", 12, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 6 (270 deg)", colour_values},
     {"Led7", 14, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 7 (315 deg)", colour_values},
+    counter_at(16), crc_at(24),
 }};
-inline constexpr std::array<SignalSpec, 2> host_status_signals{{
-    {"HostTick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Host tick: in lockstep the board tick whose data the commands answer, else the host's own tick counter"},
-    {"HostState", 16, 8, false, 1.0, 0.0, 0.0, 2.0, "", "Host state", host_state_values},
+inline constexpr std::array<SignalSpec, 10> host_status_signals{{
+    {"HostTick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Host tick: in lockstep the board tick whose data the commands answer (while waiting: the last one answered), else the host's own tick counter"},
+    {"HostState", 16, 3, false, 1.0, 0.0, 0.0, 4.0, "", "Host state; waiting and stalled: no whole board tick since HostTick, the controller paused (stalled: for the stale limit, the safe state commanded)", host_state_values},
+    {"SeenForeignHost", 24, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The host received frames of its own robot's host messages: another sender (sticky)", flag_values},
+    {"SeenBoardConflict", 25, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Two different copies of a board frame arrived in one tick: a second board answering (sticky)", flag_values},
+    {"SeenInvalidFrames", 26, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Frames failing their CRC or the protocol table were received (sticky)", flag_values},
+    {"SeenRxOverflow", 27, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The host's socket dropped received frames (receive queue overflow, sticky)", flag_values},
+    {"SeenForgedFrames", 28, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Board ticks failing their authentication code were received (sticky)", flag_values},
+    {"SeenBoardRestart", 29, 1, false, 1.0, 0.0, 0.0, 1.0, "", "A board restarted (status in state booting) after its first tick (sticky)", flag_values},
+    crc_at(32), mac_at(40),
 }};
 
 // Sensor data (boards -> host)
-inline constexpr std::array<SignalSpec, 2> traction_speed_signals{{
+inline constexpr std::array<SignalSpec, 4> traction_speed_signals{{
     {"LeftSpeed", 0, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Measured speed of the left track"},
     {"RightSpeed", 16, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Measured speed of the right track"},
+    counter_at(32), crc_at(40),
 }};
-inline constexpr std::array<SignalSpec, 1> turret_angle_signals{{
+inline constexpr std::array<SignalSpec, 3> turret_angle_signals{{
     {"TurretAngle", 0, 16, true, angle_factor, 0.0, -angle_limit, angle_limit, "rad", "Heading of the tracks relative to the turret, wrapped to [-pi, pi)"},
+    counter_at(16), crc_at(24),
 }};
-inline constexpr std::array<SignalSpec, 3> gripper_state_signals{{
+inline constexpr std::array<SignalSpec, 5> gripper_state_signals{{
     {"Aperture", 0, 16, false, aperture_factor, 0.0, 0.0, 1.0, "rad", "Gripper aperture: 1.0 open, 0.0 closed, about 0.30 on a gripped ring"},
     {"ObjectBetweenJaws", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Optical barrier between the jaws is interrupted", flag_values},
     {"Connected", 17, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The gripper holds another s-bot's ring", flag_values},
+    counter_at(20), crc_at(24),
 }};
 
 #define SWARMBOT_SBOT_PROX(name, bit, what) \
-    {name, bit, 16, false, 1.0, 0.0, 0.0, 8191.0, "raw", "IR proximity reading (13-bit, 0..8191) of " what}
-inline constexpr std::array<SignalSpec, 4> proximity_a_signals{{
-    SWARMBOT_SBOT_PROX("Prox0", 0, "sensor 0 (gripper direction)"), SWARMBOT_SBOT_PROX("Prox1", 16, "sensor 1 (24 deg)"),
-    SWARMBOT_SBOT_PROX("Prox2", 32, "sensor 2 (48 deg)"), SWARMBOT_SBOT_PROX("Prox3", 48, "sensor 3 (72 deg)")}};
-inline constexpr std::array<SignalSpec, 4> proximity_b_signals{{
-    SWARMBOT_SBOT_PROX("Prox4", 0, "sensor 4 (96 deg)"), SWARMBOT_SBOT_PROX("Prox5", 16, "sensor 5 (120 deg)"),
-    SWARMBOT_SBOT_PROX("Prox6", 32, "sensor 6 (144 deg)"), SWARMBOT_SBOT_PROX("Prox7", 48, "sensor 7 (168 deg)")}};
-inline constexpr std::array<SignalSpec, 4> proximity_c_signals{{
-    SWARMBOT_SBOT_PROX("Prox8", 0, "sensor 8 (192 deg)"), SWARMBOT_SBOT_PROX("Prox9", 16, "sensor 9 (216 deg)"),
-    SWARMBOT_SBOT_PROX("Prox10", 32, "sensor 10 (240 deg)"), SWARMBOT_SBOT_PROX("Prox11", 48, "sensor 11 (264 deg)")}};
-inline constexpr std::array<SignalSpec, 3> proximity_d_signals{{
-    SWARMBOT_SBOT_PROX("Prox12", 0, "sensor 12 (288 deg)"), SWARMBOT_SBOT_PROX("Prox13", 16, "sensor 13 (312 deg)"),
-    SWARMBOT_SBOT_PROX("Prox14", 32, "sensor 14 (336 deg)")}};
+    {name, bit, 13, false, 1.0, 0.0, 0.0, 8191.0, "raw", "IR proximity reading (13-bit, 0..8191) of " what}
+inline constexpr std::array<SignalSpec, 6> proximity_a_signals{{
+    SWARMBOT_SBOT_PROX("Prox0", 0, "sensor 0 (gripper direction)"), SWARMBOT_SBOT_PROX("Prox1", 13, "sensor 1 (24 deg)"),
+    SWARMBOT_SBOT_PROX("Prox2", 26, "sensor 2 (48 deg)"), SWARMBOT_SBOT_PROX("Prox3", 39, "sensor 3 (72 deg)"), counter_at(52), crc_at(56)}};
+inline constexpr std::array<SignalSpec, 6> proximity_b_signals{{
+    SWARMBOT_SBOT_PROX("Prox4", 0, "sensor 4 (96 deg)"), SWARMBOT_SBOT_PROX("Prox5", 13, "sensor 5 (120 deg)"),
+    SWARMBOT_SBOT_PROX("Prox6", 26, "sensor 6 (144 deg)"), SWARMBOT_SBOT_PROX("Prox7", 39, "sensor 7 (168 deg)"), counter_at(52), crc_at(56)}};
+inline constexpr std::array<SignalSpec, 6> proximity_c_signals{{
+    SWARMBOT_SBOT_PROX("Prox8", 0, "sensor 8 (192 deg)"), SWARMBOT_SBOT_PROX("Prox9", 13, "sensor 9 (216 deg)"),
+    SWARMBOT_SBOT_PROX("Prox10", 26, "sensor 10 (240 deg)"), SWARMBOT_SBOT_PROX("Prox11", 39, "sensor 11 (264 deg)"), counter_at(52), crc_at(56)}};
+inline constexpr std::array<SignalSpec, 5> proximity_d_signals{{
+    SWARMBOT_SBOT_PROX("Prox12", 0, "sensor 12 (288 deg)"), SWARMBOT_SBOT_PROX("Prox13", 13, "sensor 13 (312 deg)"),
+    SWARMBOT_SBOT_PROX("Prox14", 26, "sensor 14 (336 deg)"), counter_at(40), crc_at(48)}};
 #undef SWARMBOT_SBOT_PROX
 
-inline constexpr std::array<SignalSpec, 3> imu_accel_signals{{
+inline constexpr std::array<SignalSpec, 5> imu_accel_signals{{
     {"AccelX", 0, 16, true, accel_factor, 0.0, -accel_limit, accel_limit, "m/s^2", "Specific force along x (towards the gripper), turret frame"},
     {"AccelY", 16, 16, true, accel_factor, 0.0, -accel_limit, accel_limit, "m/s^2", "Specific force along y (to the left), turret frame"},
     {"AccelZ", 32, 16, true, accel_factor, 0.0, -accel_limit, accel_limit, "m/s^2", "Specific force along z (up); +g on flat ground at rest"},
+    counter_at(48), crc_at(56),
 }};
-inline constexpr std::array<SignalSpec, 4> camera_light_signals{{
+inline constexpr std::array<SignalSpec, 5> camera_light_signals{{
     {"LightBearing", 0, 16, true, angle_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the target light, turret frame, [-pi, pi)"},
     {"LightVisible", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The target light is seen", flag_values},
-    {"BlobCount", 17, 5, false, 1.0, 0.0, 0.0, 24.0, "", "Number of blobs in this camera list; CAMERA_BLOB frames 0..ceil(BlobCount/2)-1 follow"},
-    {"ListId", 24, 4, false, 1.0, 0.0, 0.0, 15.0, "", "Identifier of this camera list (board tick modulo 16); its CAMERA_BLOB frames carry the same"},
+    {"BlobCount", 17, 5, false, 1.0, 0.0, 0.0, 24.0, "", "Number of blobs in this camera list; ceil(BlobCount/2) CAMERA_BLOB frames of the same tick follow, in order"},
+    counter_at(24), crc_at(32),
 }};
-inline constexpr std::array<SignalSpec, 9> camera_blob_signals{{
-    {"FrameIndex", 0, 4, false, 1.0, 0.0, 0.0, 11.0, "", "Sequence number of this frame within the camera list, 0-based, sent in order"},
-    {"ListId", 4, 4, false, 1.0, 0.0, 0.0, 15.0, "", "Camera list this frame belongs to (see CAMERA_LIGHT)"},
-    {"ColourA", 8, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of the first blob of this frame (never off)", colour_values},
-    {"BearingA", 10, 13, true, blob_bearing_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the first blob, turret frame, [-pi, pi)"},
-    {"DistanceA", 23, 11, false, blob_distance_factor, 0.0, 0.0, blob_distance_limit, "m", "Distance of the first blob from the observer's centre"},
-    {"ColourB", 34, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of the second blob; off only in the last frame of a list with an odd blob count", colour_values},
-    {"BearingB", 36, 13, true, blob_bearing_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the second blob"},
-    {"DistanceB", 49, 11, false, blob_distance_factor, 0.0, 0.0, blob_distance_limit, "m", "Distance of the second blob"},
-    {"FrameCount", 60, 4, false, 1.0, 0.0, 1.0, 12.0, "", "Number of CAMERA_BLOB frames in this camera list"},
+inline constexpr std::array<SignalSpec, 8> camera_blob_signals{{
+    counter_at(0),
+    {"ColourA", 4, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of the first blob of this frame (never off)", colour_values},
+    {"BearingA", 6, 13, true, blob_bearing_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the first blob, turret frame, [-pi, pi)"},
+    {"DistanceA", 19, 11, false, blob_distance_factor, 0.0, 0.0, blob_distance_limit, "m", "Distance of the first blob from the observer's centre"},
+    {"ColourB", 30, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of the second blob; off only in the last frame of a list with an odd blob count", colour_values},
+    {"BearingB", 32, 13, true, blob_bearing_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the second blob"},
+    {"DistanceB", 45, 11, false, blob_distance_factor, 0.0, 0.0, blob_distance_limit, "m", "Distance of the second blob"},
+    crc_at(56),
 }};
 
-// Every board's heartbeat/status frame has the same layout.
-inline constexpr std::array<SignalSpec, 8> board_status_signals{{
-    {"Tick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Board tick counter of the data frames this status closes"},
+// Every board's heartbeat/status frame has the same layout. It opens the board's tick: the
+// board's data frames of that tick follow it.
+inline constexpr std::array<SignalSpec, 10> board_status_signals{{
+    {"Tick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Board tick counter of the data frames that follow this status"},
     {"ErrOverCurrent", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Motor or supply over-current", flag_values},
     {"ErrOverTemperature", 17, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Board over temperature", flag_values},
     {"ErrSensorFault", 18, 1, false, 1.0, 0.0, 0.0, 1.0, "", "A sensor of this board failed its self-check", flag_values},
     {"ErrCommandTimeout", 19, 1, false, 1.0, 0.0, 0.0, 1.0, "", "No command from the host within the board's timeout: the board holds its safe state", flag_values},
     {"ErrSupplyVoltage", 20, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Supply voltage out of range", flag_values},
     {"ErrInternal", 21, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Internal firmware error", flag_values},
-    {"BoardState", 24, 8, false, 1.0, 0.0, 0.0, 3.0, "", "State of the board", board_state_values},
+    {"BoardState", 22, 2, false, 1.0, 0.0, 0.0, 3.0, "", "State of the board; booting in the ticks after a (re)start, which lets the host accept a tick count that starts again", board_state_values},
+    crc_at(24), mac_at(32),
 }};
 inline constexpr std::uint8_t board_error_mask = 0x3F;  // ErrorFlags bits 16..21 as one byte (byte 2)
 
@@ -201,28 +242,28 @@ inline constexpr std::size_t message_count = 22;
 inline constexpr std::uint16_t status_id_base = 0x700;  // + node number
 
 inline constexpr std::array<MessageSpec, message_count> messages{{
-    {0x010, "TRACTION_CMD", 4, Node::host, node_bit(Node::traction), 100, "Track speed commands", traction_cmd_signals},
-    {0x011, "TURRET_CMD", 2, Node::host, node_bit(Node::turret), 100, "Turret rotation command", turret_cmd_signals},
-    {0x012, "GRIPPER_CMD", 1, Node::host, node_bit(Node::gripper), 100, "Gripper command", gripper_cmd_signals},
-    {0x013, "LED_CMD", 2, Node::host, node_bit(Node::leds), 100, "Colours of the 8 LED groups", led_cmd_signals},
-    {0x01F, "HOST_STATUS", 3, Node::host, all_boards, 100, "Host heartbeat, sent after the tick's commands; in lockstep it tells the emulator that this robot's commands for a tick are complete", host_status_signals},
-    {0x100, "TRACTION_SPEED", 4, Node::traction, node_bit(Node::host), 100, "Measured track speeds", traction_speed_signals},
-    {0x110, "TURRET_ANGLE", 2, Node::turret, node_bit(Node::host), 100, "Turret angle", turret_angle_signals},
-    {0x120, "GRIPPER_STATE", 3, Node::gripper, node_bit(Node::host), 100, "Gripper aperture and sensors", gripper_state_signals},
+    {0x010, "TRACTION_CMD", 6, Node::host, node_bit(Node::traction), 100, "Track speed commands", traction_cmd_signals},
+    {0x011, "TURRET_CMD", 4, Node::host, node_bit(Node::turret), 100, "Turret rotation command", turret_cmd_signals},
+    {0x012, "GRIPPER_CMD", 2, Node::host, node_bit(Node::gripper), 100, "Gripper command", gripper_cmd_signals},
+    {0x013, "LED_CMD", 4, Node::host, node_bit(Node::leds), 100, "Colours of the 8 LED groups", led_cmd_signals},
+    {0x01F, "HOST_STATUS", 8, Node::host, all_boards, 100, "Host heartbeat, sent after the tick's commands; in lockstep it tells the emulator that this robot's commands for a tick are complete, or (waiting, stalled) that it has no whole board tick", host_status_signals},
+    {0x100, "TRACTION_SPEED", 6, Node::traction, node_bit(Node::host), 100, "Measured track speeds", traction_speed_signals},
+    {0x110, "TURRET_ANGLE", 4, Node::turret, node_bit(Node::host), 100, "Turret angle", turret_angle_signals},
+    {0x120, "GRIPPER_STATE", 4, Node::gripper, node_bit(Node::host), 100, "Gripper aperture and sensors", gripper_state_signals},
     {0x130, "PROXIMITY_A", 8, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 0..3", proximity_a_signals},
     {0x131, "PROXIMITY_B", 8, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 4..7", proximity_b_signals},
     {0x132, "PROXIMITY_C", 8, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 8..11", proximity_c_signals},
-    {0x133, "PROXIMITY_D", 6, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 12..14", proximity_d_signals},
-    {0x140, "IMU_ACCEL", 6, Node::imu, node_bit(Node::host), 100, "Accelerometer, turret frame", imu_accel_signals},
-    {0x160, "CAMERA_LIGHT", 4, Node::camera, node_bit(Node::host), 100, "Target light and the header of a camera blob list", camera_light_signals},
-    {0x161, "CAMERA_BLOB", 8, Node::camera, node_bit(Node::host), 100, "Two blobs of a camera list (sent ceil(BlobCount/2) times per tick, FrameIndex in order)", camera_blob_signals},
-    {0x701, "STATUS_TRACTION", 4, Node::traction, node_bit(Node::host), 100, "Traction board heartbeat and error flags", board_status_signals},
-    {0x702, "STATUS_TURRET", 4, Node::turret, node_bit(Node::host), 100, "Turret board heartbeat and error flags", board_status_signals},
-    {0x703, "STATUS_GRIPPER", 4, Node::gripper, node_bit(Node::host), 100, "Gripper board heartbeat and error flags", board_status_signals},
-    {0x704, "STATUS_PROXIMITY", 4, Node::proximity, node_bit(Node::host), 100, "Proximity board heartbeat and error flags", board_status_signals},
-    {0x705, "STATUS_LEDS", 4, Node::leds, node_bit(Node::host), 100, "LED board heartbeat and error flags", board_status_signals},
-    {0x706, "STATUS_IMU", 4, Node::imu, node_bit(Node::host), 100, "IMU board heartbeat and error flags", board_status_signals},
-    {0x707, "STATUS_CAMERA", 4, Node::camera, node_bit(Node::host), 100, "Camera board heartbeat and error flags", board_status_signals},
+    {0x133, "PROXIMITY_D", 7, Node::proximity, node_bit(Node::host), 100, "IR proximity sensors 12..14", proximity_d_signals},
+    {0x140, "IMU_ACCEL", 8, Node::imu, node_bit(Node::host), 100, "Accelerometer, turret frame", imu_accel_signals},
+    {0x160, "CAMERA_LIGHT", 5, Node::camera, node_bit(Node::host), 100, "Target light and the header of a camera blob list", camera_light_signals},
+    {0x161, "CAMERA_BLOB", 8, Node::camera, node_bit(Node::host), 100, "Two blobs of a camera list (sent ceil(BlobCount/2) times per tick, in order; the frame's index is part of its CRC's data identifier)", camera_blob_signals},
+    {0x701, "STATUS_TRACTION", 7, Node::traction, node_bit(Node::host), 100, "Traction board heartbeat and error flags", board_status_signals},
+    {0x702, "STATUS_TURRET", 7, Node::turret, node_bit(Node::host), 100, "Turret board heartbeat and error flags", board_status_signals},
+    {0x703, "STATUS_GRIPPER", 7, Node::gripper, node_bit(Node::host), 100, "Gripper board heartbeat and error flags", board_status_signals},
+    {0x704, "STATUS_PROXIMITY", 7, Node::proximity, node_bit(Node::host), 100, "Proximity board heartbeat and error flags", board_status_signals},
+    {0x705, "STATUS_LEDS", 7, Node::leds, node_bit(Node::host), 100, "LED board heartbeat and error flags", board_status_signals},
+    {0x706, "STATUS_IMU", 7, Node::imu, node_bit(Node::host), 100, "IMU board heartbeat and error flags", board_status_signals},
+    {0x707, "STATUS_CAMERA", 7, Node::camera, node_bit(Node::host), 100, "Camera board heartbeat and error flags", board_status_signals},
 }};
 
 constexpr const MessageSpec& spec(Msg m) { return messages[static_cast<std::size_t>(m)]; }
@@ -233,6 +274,24 @@ constexpr std::size_t message_index(std::uint32_t id) {
         if (messages[i].id == id) return i;
     return message_count;
 }
+
+// The index of the message's signal called `name`, or no_signal (the E2E fields are found by
+// name). Indices, not pointers: constant evaluation under -fsanitize=undefined refuses pointer
+// comparisons.
+inline constexpr std::size_t no_signal = 255;
+constexpr std::size_t signal_index(const MessageSpec& m, std::string_view name) {
+    for (std::size_t i = 0; i < m.signals.size(); ++i)
+        if (m.signals[i].name == name) return i;
+    return no_signal;
+}
+// The message's signal called `name`, or nullptr.
+inline const SignalSpec* find_signal(const MessageSpec& m, std::string_view name) {
+    const std::size_t i = signal_index(m, name);
+    return i == no_signal ? nullptr : &m.signals[i];
+}
+inline const SignalSpec* counter_signal(const MessageSpec& m) { return find_signal(m, "Counter"); }
+inline const SignalSpec* crc_signal(const MessageSpec& m) { return find_signal(m, "Crc"); }
+inline const SignalSpec* mac_signal(const MessageSpec& m) { return find_signal(m, "AuthMac"); }
 
 inline constexpr std::size_t max_blob_frames = 12;  // 24 blobs, two per frame
 inline constexpr std::size_t command_frame_count = 5;

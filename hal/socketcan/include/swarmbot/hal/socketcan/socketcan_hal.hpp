@@ -4,8 +4,19 @@
 // Per tick: read() drains the socket (bounded: at most `max_frames_per_read` frames and, in
 // lockstep, at most `lockstep_timeout_ms` of waiting), feeds the SnapshotAssembler and reports
 // missing/stale/failing devices and bus problems in its HalStatus; write() sends the command
-// frames and HOST_STATUS. Nothing here throws or allocates. Lifecycle: configure() opens the
-// socket, activate() and deactivate() command the safe state.
+// frames and HOST_STATUS, which reports what the host has seen on its bus (HostFlag). Nothing
+// here throws or allocates. Lifecycle: configure() opens the socket, activate() and deactivate()
+// command the safe state.
+//
+// The socket passes only the protocol's identifiers (protocol_filters), the host's own range too:
+// a frame of it can only come from another host. The kernel's count of frames dropped from the
+// receive queue (SO_RXQ_OVFL) is read with every frame.
+//
+// Lockstep (against the board emulator): await_tick() waits for the boards' next whole tick
+// without ticking anything; a program ticks its controller only when one arrived, and otherwise
+// tells the boards it is waiting (send_pause), so that a stall never ticks a controller on
+// missing data. When the boards send the tick already answered again, whole (they did not get
+// the answer), the answer is sent again.
 //
 // Faults: bus-off latches (no transmission) until a "restarted" error frame or
 // recover_bus_off(); an interface that goes down (ENETDOWN/ENODEV) latches interface_down
@@ -36,11 +47,14 @@ struct SocketCanConfig {
     int lockstep_timeout_ms = 200;
     int max_frames_per_read = 256;
     bool safe_state_on_fault = true;
+    // Authentication (authentication.hpp): the boards' ticks must carry this robot's code, and
+    // HOST_STATUS carries one. nullptr: off.
+    const MacKey* key = nullptr;
 };
 
 class SocketCanHAL {
 public:
-    explicit SocketCanHAL(const char* interface_name, SocketCanConfig cfg = {}) : cfg_(cfg), assembler_(cfg.assembler) {
+    explicit SocketCanHAL(const char* interface_name, SocketCanConfig cfg = {}) : cfg_(cfg), assembler_(with_key(cfg)) {
         const std::size_t n = interface_name ? std::strlen(interface_name) : 0;
         std::memcpy(ifname_.data(), interface_name, n < ifname_.size() - 1 ? n : ifname_.size() - 1);
     }
@@ -74,7 +88,7 @@ public:
         if (interface_down_) try_recover_interface();
         if (!interface_down_) drain(cfg_.lockstep ? cfg_.lockstep_timeout_ms : 0);
         assembler_.build(out);
-        if (cfg_.lockstep && assembler_.tick_complete()) board_tick_ = assembler_.board_tick(Device::camera);
+        if (cfg_.lockstep && assembler_.tick_complete()) board_tick_ = assembler_.complete_tick();
         HalStatus s = HalStatus::good();
         if (interface_down_) s = HalStatus::failed(HalError::interface_down);
         else if (bus_off_) s = HalStatus::failed(HalError::bus_off);
@@ -98,16 +112,25 @@ public:
 
     HalStatus status() const { return status_; }
 
-    // ---- lockstep start ----
-    // Waits, at most timeout_ms, until the boards' frames of one whole tick have arrived,
-    // without starting a read cycle: the controller's first tick then sees that tick fresh,
-    // instead of ticking (and safe-stopping) on the silence before the emulator started.
-    // Returns whether a whole tick is there.
-    bool await_boards(int timeout_ms) {
+    // ---- lockstep ----
+    // Waits, at most timeout_ms, until the boards' frames of one whole new tick have arrived,
+    // without starting a read cycle: the controller's next tick then sees that tick fresh. A
+    // whole repeat of the tick answered last is answered again on the way. Returns whether a
+    // whole new tick is there.
+    bool await_tick(int timeout_ms) {
         if (state_ != Lifecycle::active) return false;
         if (interface_down_) try_recover_interface();
-        if (!interface_down_) drain(timeout_ms);
+        if (!interface_down_) drain(timeout_ms, true);
         return assembler_.tick_complete();
+    }
+    // The first tick: as await_tick (the name says what the program waits for).
+    bool await_boards(int timeout_ms) { return await_tick(timeout_ms); }
+
+    // While no whole tick arrives (lockstep): HOST_STATUS waiting, with the last commands again,
+    // or, once `stalled`, stalled with the safe state; both name the tick answered last.
+    HalStatus send_pause(bool stalled) {
+        if (state_ != Lifecycle::active) return HalStatus::failed(HalError::not_active);
+        return send_commands(stalled ? ActuatorCommands::safe() : last_commands_, stalled ? HostState::stalled : HostState::waiting);
     }
     // Tells the boards (the emulator) that this host is there: the safe state with HOST_STATUS
     // "inactive", as at activation. Sent while waiting for the first tick, so that an emulator
@@ -119,6 +142,13 @@ public:
 
     // ---- diagnostics ----
     const MalformedCounts& malformed() const { return assembler_.malformed(); }
+    std::uint32_t rx_dropped() const { return socket_.rx_dropped() + dropped_before_reopen_; }
+    std::uint32_t answers_resent() const { return answers_resent_; }
+    // What HOST_STATUS reports: the assembler's findings and the socket's drops, since the boards'
+    // run began (sticky until then).
+    std::uint8_t seen_flags() const {
+        return static_cast<std::uint8_t>(assembler_.seen_flags() | (rx_dropped() > dropped_at_run_start_ ? host_flag_rx_overflow : 0));
+    }
     const SnapshotAssembler& assembler() const { return assembler_; }
     const CanError& last_can_error() const { return last_error_; }
     std::uint32_t error_frame_count() const { return error_frames_; }
@@ -127,18 +157,25 @@ public:
     // Clears the bus-off latch after the controller was restarted out of band.
     void recover_bus_off() { bus_off_ = false; }
     std::uint16_t host_tick() const { return host_tick_; }
+    // Lockstep: the board tick the controller's last answer was for (what HOST_STATUS carries).
+    std::uint16_t answered_tick() const { return board_tick_; }
     const char* interface_name() const { return ifname_.data(); }
     const SocketCanConfig& config() const { return cfg_; }
 
 private:
     enum class Lifecycle : std::uint8_t { unconfigured, inactive, active };
 
+    static AssemblerConfig with_key(const SocketCanConfig& c) {
+        AssemblerConfig a = c.assembler;
+        a.key = c.key;
+        return a;
+    }
+
     CanError open_socket() {
+        dropped_before_reopen_ += socket_.rx_dropped();
         CanError e = socket_.open(ifname_.data());
         if (!e.ok()) return e;
-        // Everything but the host's own command range (0x000..0x0FF), so that unknown
-        // identifiers from the boards' side are seen and counted.
-        const std::array<CanFilter, 1> filters{{{0x000, 0x700, true}}};
+        const auto filters = protocol_filters();
         return socket_.set_filters(filters);
     }
 
@@ -149,10 +186,10 @@ private:
     }
 
     // Feeds what is queued to the assembler; with wait_ms > 0, waits at most that long for the
-    // rest of a whole tick.
-    void drain(int wait_ms) {
+    // rest of a whole tick (`unbounded`: however many frames arrive meanwhile).
+    void drain(int wait_ms, bool unbounded = false) {
         const long deadline = now_ms() + wait_ms;
-        for (int i = 0; i < cfg_.max_frames_per_read; ++i) {
+        for (int i = 0; unbounded || i < cfg_.max_frames_per_read; ++i) {
             int wait = 0;
             if (wait_ms > 0) {
                 if (assembler_.tick_complete()) return;
@@ -162,7 +199,11 @@ private:
             Frame f;
             const RxResult r = socket_.receive(f, wait);
             switch (r.kind) {
-                case RxKind::frame: assembler_.feed(f); break;
+                case RxKind::frame:
+                    assembler_.feed(f);
+                    if (assembler_.take_run_start()) dropped_at_run_start_ = rx_dropped();
+                    if (cfg_.lockstep && assembler_.take_repeat()) resend_answer();
+                    break;
                 case RxKind::error_frame: on_error_frame(r.error); break;
                 case RxKind::timeout: return;
                 case RxKind::failure: on_failure(r.error); return;
@@ -196,6 +237,13 @@ private:
         if (socket_.interface_up()) interface_down_ = false;
     }
 
+    // The boards sent the answered tick again: they did not get the answer. Sent again as it was.
+    void resend_answer() {
+        if (!has_answer_ || bus_off_ || interface_down_) return;
+        ++answers_resent_;
+        (void)socket_.send_all(last_answer_);
+    }
+
     HalStatus send_commands(const ActuatorCommands& c, HostState state) {
         if (bus_off_) return HalStatus::failed(HalError::bus_off);
         if (interface_down_) {
@@ -203,8 +251,13 @@ private:
             if (interface_down_) return HalStatus::failed(HalError::interface_down);
         }
         const std::uint16_t tick = cfg_.lockstep ? board_tick_ : host_tick_;
-        const CommandFrames frames = encode_commands(c, tick, state);
-        if (state != HostState::inactive) ++host_tick_;
+        const CommandFrames frames = encode_commands(c, tick, state, seen_flags(), cfg_.key);
+        if (state == HostState::active || state == HostState::safe_stop) {
+            ++host_tick_;
+            last_answer_ = frames;
+            has_answer_ = true;
+        }
+        if (state == HostState::active) last_commands_ = c;
         const CanError e = socket_.send_all(frames);  // in order, HOST_STATUS last
         if (e.ok()) return HalStatus::good();
         last_error_ = e;
@@ -228,6 +281,12 @@ private:
     bool cycle_bus_error_ = false;
     std::uint16_t host_tick_ = 0;
     std::uint16_t board_tick_ = 0;
+    ActuatorCommands last_commands_ = ActuatorCommands::safe();
+    CommandFrames last_answer_{};
+    bool has_answer_ = false;
+    std::uint32_t answers_resent_ = 0;
+    std::uint32_t dropped_before_reopen_ = 0;
+    std::uint32_t dropped_at_run_start_ = 0;
 };
 
 static_assert(swarmbot::SBotHAL<SocketCanHAL>);
