@@ -260,8 +260,9 @@ TEST_CASE("the lockstep bus under attack: each run is the clean trial, or says i
     const std::string hill = env("SWARMBOT_HILL_CROSSING"), strategy = env("SWARMBOT_ATTACK_STRATEGY");
     const std::string slope = env("SWARMBOT_ATTACK_SLOPE"), seed = env("SWARMBOT_ATTACK_SEED"), limit = env("SWARMBOT_ATTACK_TIME_LIMIT");
     const std::string in_process = temp_path("attack-ref");
-    REQUIRE(wait_exit(spawn({hill, "--trials", "1", "--seed", seed, "--strategy", strategy, "--hill-slope", slope, "--time-limit", limit,
-                             "--json", in_process},
+    // The refined controller family: the one sbot_firmware runs (strategies::*).
+    REQUIRE(wait_exit(spawn({hill, "--trials", "1", "--seed", seed, "--strategy", strategy, "--controller", "refined", "--hill-slope", slope,
+                             "--time-limit", limit, "--json", in_process},
                             "/dev/null"),
                       60000) == 0);
     const nlohmann::json ref = hil::first_trial(in_process);
