@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
 project(swarmbot VERSION 0.1.0
         DESCRIPTION "Header-only controller framework for s-bot swarm robots (self-assembly hill crossing)"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Install rules: headers (with the generated swarmbot/version.hpp), the exported targets
 # (namespace swarmbot::, one per component), the package config with components and version
 # file, a pkg-config file, the DBC, the cross toolchain files and the programs.

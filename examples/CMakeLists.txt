@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # swarmbot's programs; each folder adds its own executables (landing in build/bin/).
 # All but the robot firmware run on the mock, through the experiment library built on it.
 # common: their shared scaffolding (swarmbot_programs), first so that every program can use it.

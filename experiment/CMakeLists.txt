@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # swarmbot::experiment: the hill-crossing experiment's logic (scenario, trial, outcome,
 # aggregation) on the kinematic mock, shared by hill_crossing, the board emulator and tests.
 add_library(swarmbot_experiment INTERFACE)

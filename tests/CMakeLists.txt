@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # swarmbot's tests. Each folder registers its own tests with a CTest label:
 # unit, integration, hil, package, cross, fuzz, bench, docs, cluster, soak and armel_tree (on demand,
 # not in the default preset).

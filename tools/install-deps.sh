@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs, from Debian's packages, whatever swarmbot's build and tests need and this machine
 # lacks. Runs `apt-get update` once, only when something is missing. Needs root (or sudo).
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Cross toolchain for the s-bot's main processor: XScale, ARMv5TE, Linux, soft float
 # (Debian's armel ABI; compilers from g++-arm-linux-gnueabi).
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Bare-metal toolchain for a Cortex-M4F microcontroller (Debian gcc-arm-none-eabi and
 # libstdc++-arm-none-eabi-newlib): Thumb-2, hardware single-precision FPU, newlib-nano, no OS.
 #

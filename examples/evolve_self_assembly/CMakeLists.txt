@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # evolve_self_assembly: evolves the self-assembly perceptron in the kinematic mock (needs it).
 if(NOT TARGET swarmbot::hal_mock)
   return()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One approach trial of the self-assembly perceptron in the kinematic mock.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // CMA-ES (covariance matrix adaptation evolution strategy, (mu/mu_w, lambda) with rank-one and
 // rank-mu updates and cumulative step-size adaptation), written after the standard parameter

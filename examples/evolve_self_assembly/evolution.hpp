@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The evolution of the self-assembly perceptron: CMA-ES over the 15 weights, fitness = mean
 // trial fitness over a generation's approach configurations, evaluated on several threads.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // evolve_self_assembly: evolves the weights of the self-assembly perceptron in the kinematic
 // mock (CMA-ES), or evaluates weights on held-out approach configurations.
 //

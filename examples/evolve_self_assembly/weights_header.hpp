@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writing and reading include/swarmbot/self_assembly_weights.hpp.
 //
@@ -41,6 +42,7 @@ inline std::string weights_header(const PerceptronWeights& w, const WeightsProve
     static const char* const rows[perceptron_outputs] = {"o1, left track", "o2, right track", "o3, gripper"};
     char line[256];
     std::string h;
+    h += "// SPDX-License-Identifier: MIT\n";
     h += "#pragma once\n";
     h += "// The self-assembly perceptron's weights, evolved by examples/evolve_self_assembly (generated\n";
     h += "// file: do not edit by hand; regenerate with the command below).\n";

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # fault_sweep: hill crossing under injected faults (sweep) and random scenarios (soak), with
 # invariants checked in every trial. Its pieces are a static library so that tests can call the
 # invariant checker and the cell and soak definitions directly. It reuses hill_crossing's

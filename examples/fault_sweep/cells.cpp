@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "cells.hpp"
 
 namespace swarmbot::fault_sweep {

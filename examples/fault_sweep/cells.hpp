@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // fault_sweep's cells: the faults each trial of a cell carries, on the steep oblique
 // scenario (30 deg hill met at 60 deg, 3 s-bots).

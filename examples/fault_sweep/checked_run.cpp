@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "checked_run.hpp"
 
 #include <chrono>

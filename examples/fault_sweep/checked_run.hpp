@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Trials run in parallel, each watched by its own InvariantChecker: what both the sweep and the
 // soak run. They are handed over in order as they end (programs::run_in_order), so a run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // CLI11 splits the arguments into flags and values; every value is taken as text and checked
 // with the experiment's flag parsers, so that each error names its flag and what it accepts.
 #include "cli.hpp"

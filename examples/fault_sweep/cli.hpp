@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // fault_sweep's command line, parsed and validated before any trial runs: bad input gets one
 // line on stderr naming the argument and what it accepts, and exit status 2.

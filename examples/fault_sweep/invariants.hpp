@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The invariants fault_sweep asserts under every fault: no NaN or infinity in any pose (the
 // mock world's state), in what a controller reads (its sensor snapshot), perceives (its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fault_sweep: hill crossing under injected faults (the sweep) and random scenarios (the soak),
 // with invariants checked in every trial. A thin shell over the experiment library and the
 // pieces in this folder. Trials stream as they end: into the tallies, and with --json into the

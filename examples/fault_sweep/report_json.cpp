@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "report_json.hpp"
 
 #include "swarmbot/experiment/json_record.hpp"

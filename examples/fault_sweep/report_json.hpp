@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // JSON pieces the sweep's and the soak's --json documents share.
 

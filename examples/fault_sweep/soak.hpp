@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The soak: many trials of random scenarios, to show that no scenario the experiment accepts
 // makes a trial crash, hang or produce a NaN, and to count each way a trial ends.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The fault sweep: strategies x fault cells x trials on the steep oblique scenario, and its
 // summary rows. Trial i of every cell uses seed S + i, so every strategy and every fault meets

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The sweep's outputs: the table on stdout and the --json document.
 

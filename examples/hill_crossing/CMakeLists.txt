@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # hill_crossing: the main program. Its pieces (command line, JSON/CSV/SVG/HTML outputs,
 # progress bar) are a static library so that tests can call them without running trials.
 find_package(CLI11 CONFIG REQUIRED)

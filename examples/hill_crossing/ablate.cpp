@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "ablate.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // hill_crossing ablate: each refinement's effect, in paired trials (the same seeds): the refined
 // controller against the refined controller without it, and the study's controller against the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hill_crossing's command line. CLI11 splits the arguments into flags and values; every value
 // is taken as text and checked here, so that each error names its flag and the accepted range
 // in one line (CLI11's own messages do neither consistently).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // hill_crossing's command line: parsing and validation of every flag, with no trial run, so
 // that bad input is rejected (exit status 2, one line naming the flag and what it accepts)

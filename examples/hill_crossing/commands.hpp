@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What hill_crossing does, each returning the process's exit status: run trials (and write the
 // outputs asked for), merge shard files, print a state machine, list parameters or refinements

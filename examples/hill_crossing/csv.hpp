@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // --csv: one row per trial, the same fields as the JSON trial records (empty cell = null).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fsm_print.hpp"
 
 #include "swarmbot/hsm/diagram.hpp"

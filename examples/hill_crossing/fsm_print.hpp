@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // --print-fsm: a strategy's state machine, from the engine's own introspection.
 

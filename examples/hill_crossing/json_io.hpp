@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // hill_crossing's JSON: {"config": {...}, "trials": [...], "summary": [...]}, its writing piece
 // by piece, and the reading of its parts back (merge.hpp merges whole files).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // --list-parameters and --list-refinements: the parameter tables and the refinement table as
 // text (stdout) or Markdown (docs/parameters.md is `--list-parameters --format markdown`).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hill_crossing: the study's comparison of the four strategies crossing a hill, on the mock.
 // A thin shell: the experiment's logic is swarmbot::experiment; this file only dispatches.
 #include <cstdio>

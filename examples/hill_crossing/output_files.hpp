@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // hill_crossing's output: one-line errors on stderr, the tables on stdout, the files asked for.
 

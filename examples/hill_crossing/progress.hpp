@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Progress bar with ETA on stderr, drawn only when stderr is a terminal (so logs and pipes
 // never see it). update() is thread-safe: the runner calls it from every worker.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // --replay: one self-contained HTML file (inline CSS and JS, no network) animating one trial:
 // arena, hill shaded by height, light, target zone, each s-bot with its 8 LED colours,

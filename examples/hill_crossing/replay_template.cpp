@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The replay page. Everything is inline (no network, no external script); the program puts
 // the trial's data where /*REPLAY_DATA*/ stands. On a successful first draw the page sets
 // <body data-replay="ok">; an uncaught error sets data-replay="error" and shows the message,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The replay page's HTML, CSS and JS (replay_template.cpp), with /*REPLAY_DATA*/ and
 // REPLAY_TITLE where replay_html() puts the trial's data and title.

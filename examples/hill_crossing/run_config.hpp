@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What one hill_crossing run is: strategies x scenarios x trials per cell from a seed, and the
 // shard of that list this process runs. The trial list (and so every trial seed) depends only

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The summary table printed on stdout: one row per strategy and scenario.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // --svg: success rate per strategy and scenario (bars) and completion-time distributions of
 // the successful trials (box plots), with titles, axis labels and a legend; plain SVG text.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // hill_crossing sweep NAME=V1,V2,...: the run once per value of one parameter (the calibration
 // command of docs/calibration.md), every value on the same seeds.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Aligned plain-text tables (stdout) and Markdown tables (docs): the one formatter of rows.
 

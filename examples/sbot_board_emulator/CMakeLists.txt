@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sbot_board_emulator: plays the boards of N s-bots over CAN from one mock world.
 if(NOT TARGET swarmbot::hal_socketcan)
   return()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sbot_board_emulator: the boards of N s-bots, one CAN interface each, served from one mock
 // world built exactly as hill_crossing builds a trial's world (experiment::world_params). Each
 // tick, robot by robot in index order: the robot's MockHAL reading (at the boards' resolution,

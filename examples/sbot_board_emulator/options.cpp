@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // CLI11 splits the arguments; every value is taken as text and checked with the experiment's
 // scenario checks (swarmbot/experiment/scenario_flags.hpp), as hill_crossing checks its own.
 #include "options.hpp"

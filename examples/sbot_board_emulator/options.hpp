@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // sbot_board_emulator's command line: parsed and validated before any CAN interface is opened
 // (bad input: exit status 2 and one line naming the argument).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One robot's boards on its CAN interface: sends a tick's sensor frames (the codec's board side),
 // sends them again when the host did not get them, and collects the host's commands

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # sbot_firmware: the robot's main program, SocketCanHAL + Controller<Strategy>.
 if(NOT TARGET swarmbot::hal_socketcan)
   return()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // sbot_firmware: the s-bot's main program. SocketCanHAL + Controller<Strategy> in a 10 Hz loop
 // on a monotonic clock (or, with --lockstep, paced by the board emulator's ticks). SIGINT and
 // SIGTERM end the loop cleanly: the HAL is deactivated, which commands the safe state.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Bare-metal Cortex-M4F program: swarmbot's Controller against a stub HAL, built without
 # exceptions, RTTI or heap. Standalone project, configured with the arm-none-eabi toolchain
 # (the CTest cross.firmware_cortex_m4 does this in a sub-build):

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Memory map of a generic Cortex-M4F part (1 MiB flash, 128 KiB RAM, e.g. an STM32F4).
    The program uses no heap: nothing reserves one, and sbrk has nothing to hand out. */
 MEMORY

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // swarmbot on a Cortex-M4F: the real Controller (strategy SBOT_STRATEGY, set by the build;
 // connected coordination by default, the largest machine) against a stub HAL, one control tick per loop iteration. It proves
 // that the framework builds and links for a bare-metal target without exceptions, RTTI,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reset handler and vector table of the bare-metal program: initialise .data and .bss, run
 // static constructors, enable the FPU (the code is built for -mfloat-abi=hard), then run the
 // control loop (firmware_main). Linked with -nostartfiles: this replaces newlib's crt0.

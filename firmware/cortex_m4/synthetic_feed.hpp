@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A deterministic stream of plausible sensor snapshots for running a Controller without a
 // robot: the firmware's stub HAL and the allocation test use it. Every few ticks a new

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # swarmbot::hal_mock: the kinematic mock backend (header-only, like the core).
 add_library(swarmbot_hal_mock INTERFACE)
 add_library(swarmbot::hal_mock ALIAS swarmbot_hal_mock)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # swarmbot::hal_socketcan: the SocketCAN backend (header-only) and the s-bot CAN protocol.
 add_library(swarmbot_hal_socketcan INTERFACE)
 add_library(swarmbot::hal_socketcan ALIAS swarmbot_hal_socketcan)

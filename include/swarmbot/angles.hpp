@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Small angle helpers (radians, counter-clockwise).
 

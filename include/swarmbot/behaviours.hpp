@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Motor behaviours: small functions that turn a goal into ActuatorCommands.
 // Bearings are in the turret frame; the tracks' own heading relative to the turret

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Controller<Strategy, HAL>: one control tick = read the HAL, perceive, update the strategy's
 // state machine, write the commands. It owns its RNG (seeded) and its memory; it allocates

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The hardware abstraction every s-bot backend satisfies.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The self-assembly perceptron's weights, evolved by examples/evolve_self_assembly (generated
 // file: do not edit by hand; regenerate with the command below).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The shape of a parameter table: one row per tunable value, with its unit, accepted range,
 // where the value comes from, and how to read and write it in its configuration struct.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The controller's parameter table: every field of Parameters (but the refinement switches,
 // refinements.hpp) with its unit, range, source and meaning. docs/parameters.md is generated from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Every tunable value of the controller, in one place. Where each value comes from (the seed's
 // text, an s-bot figure, a choice of ours, or a calibration with its command) is listed in the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // perceive(snapshot, parameters) -> Percepts: a pure function, no allocation.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The self-assembly perceptron: a single-layer feed-forward network (Figure 3, right).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the controller's states reason about: the SensorSnapshot digested into the terms of
 // the study's controller text (red close/far, danger of toppling, obstacle, ...).

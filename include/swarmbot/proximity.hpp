@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Calibration curve of the s-bot's IR proximity sensors (raw reading <-> distance).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A small, fast, seedable random number generator with platform-independent results.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The transitions a refinement adds to a machine: declared only in strategy configurations that
 // honour it (X::refinements), labelled with its name so that diagrams draw them distinctly.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Refinements: every rule of ours that the study's controller text does not have, each a named,
 // switchable unit. The study family of strategies is the seed's controller; the refined family is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The resolution of the s-bot's sensors and actuators: each board measures and obeys in fixed
 // steps over a fixed range (physical = raw * factor + offset). One table, used by both

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The four strategies of the study, as configurations of one base machine (Figure 2), in two
 // families that share every state type:

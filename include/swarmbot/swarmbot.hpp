@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // swarmbot: the whole core (not the backends: include <swarmbot/hal/mock/...> or
 // <swarmbot/hal/socketcan/...> for those).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Benchmarks (label `bench`). bench_hsm lands in bin/ with the other programs; its CTest runs
 # a short version (the full 10^7 updates: `bin/bench_hsm`).
 add_executable(bench_hsm bench_hsm.cpp)

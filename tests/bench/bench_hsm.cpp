@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench_hsm: swarmbot's hsm engine against a hand-written enum + switch machine of the same
 // shape: the same states (a composite with two children and two more leaves), the same
 // transitions, taken on the same pseudo-random decisions, and the same work in every update,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Cross builds (label `cross`), each a sub-build inside this build tree:
 #  - cross.unit_armv5te: the unit tests built for the s-bot's ARMv5TE Linux, run under qemu;
 #  - cross.firmware_cortex_m4: the bare-metal Cortex-M4 program, one image per strategy,

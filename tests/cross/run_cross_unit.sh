@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # CTest `cross.unit_armv5te`: configure, build and run swarmbot's unit tests for ARMv5TE Linux
 # (the s-bot's XScale) in a sub-build, the test programs running under qemu-arm-static.
 # Usage: run_cross_unit.sh <source dir> <sub-build dir> <cmake> <ctest>

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # CTest `cross.firmware_cortex_m4`: build the bare-metal program firmware/cortex_m4 (one image
 # per strategy) with the arm-none-eabi toolchain in a sub-build, print the sizes, and check
 # each image: it links no heap allocator, no exception machinery and no RTTI.

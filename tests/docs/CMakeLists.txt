@@ -48,3 +48,7 @@ if(SWARMBOT_BUILD_EXAMPLES)
   set_tests_properties(docs.parameters_generated docs.refinements_generated PROPERTIES LABELS docs TIMEOUT 60)
 endif()
 
+
+# docs.spdx  every source file carries an SPDX licence line
+add_test(NAME docs.spdx COMMAND ${SWARMBOT_PYTHON3} "${CMAKE_CURRENT_SOURCE_DIR}/check_spdx.py" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(docs.spdx PROPERTIES LABELS docs TIMEOUT 60)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The evolution of the self-assembly perceptron (examples/evolve_self_assembly): determinism,
 # and the committed weights' grip success on held-out approach configurations. Needs the mock.
 if(NOT TARGET swarmbot::hal_mock)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The evolution of the self-assembly perceptron: approach configurations, determinism of the
 // evolution (same seed, same result, whatever the thread count), the weights header, and the
 // committed weights' grip success on held-out configurations.

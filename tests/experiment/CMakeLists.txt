@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The experiment library's own pieces (scenario layout), without running trials (label unit).
 if(NOT TARGET swarmbot::experiment)
   return()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench_model_parameter: what one of the mock's unmeasured physical parameters does to the
 // hill-crossing experiment. The README's tables "The gripper takes time" (gripper_jaw_speed)
 // and "A swarm-bot drives slower" (connected_drive_efficiency) are its output.

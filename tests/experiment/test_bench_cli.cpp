@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench_model_parameter's command line: --help exits 0; every bad argument exits 2 with one line
 // on stderr that names it, before any trial runs.
 #include <catch2/catch.hpp>

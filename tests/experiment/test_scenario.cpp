@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The arena layout of a trial keeps the hill's slopes off the start zone and the target zone for
 // every accepted hill angle, and leaves the default matrix's straight-on worlds as they were.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # fault_sweep's tests: invariant checker, cells and soak draws (unit: no trials), the command
 # line (unit: the program as a child process, no trial runs), a short sweep end to end
 # (integration), and the 10,000-trial soak (label soak: on demand only, excluded from the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fault_sweep's command line: valid forms parse to the documented run (in process), --help
 // exits 0, and every bad argument exits 2 with one line on stderr that names it (as a child
 // process, so nothing runs and nothing is written).

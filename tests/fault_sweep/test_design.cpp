@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The sweep's cells and the soak's random scenarios are what the README and --help say they
 // are, and every one of them makes a valid mock world (so no trial is "invalid" by design).
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The invariant checker catches what it is there to catch: a NaN or an infinity injected into a
 // pose, a snapshot, the percepts or a command, a state id that is not a leaf of the machine, and
 // a trial record that did not end in success, topple or timeout. And it stays quiet on clean

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fault_sweep end to end with few trials per cell: it exits 0 with every invariant checked and
 // held, its table and JSON have the documented shape and agree with each other, the faults
 // reach the trials, and watching a trial does not change it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Firmware-flavoured tests (label `unit`), built as firmware is: -fno-exceptions -fno-rtti.
 #  - test_core_noexcept: every tests/unit/*.cpp (globbed, so new unit tests join on the next
 #    build) rebuilt without exceptions and RTTI; tests are prefixed "noexcept:".

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Zero heap allocations on the per-tick path. This program replaces the global operator
 // new/delete and glibc's malloc family with counting versions, then runs a machine for
 // 10,000 updates and the Controller of every strategy for 10,000 ticks, and asserts that

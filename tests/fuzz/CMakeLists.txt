@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # libFuzzer targets (label fuzz). libFuzzer needs clang (Debian clang-14 + libclang-rt-14-dev),
 # whatever compiler builds the rest, so each target is built by a custom command; a short fixed
 # run (10 s, seed 1) of each is its CTest test, after the target has executed every committed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: arbitrary frame sequences into the host's snapshot assembler (with and
 // without authentication), the board-side command decoder and the error-frame decoder. Input:
 // records of 12 bytes: [flags][id low][id high][len][8 data bytes]; flags bit 0 extended, bit 1

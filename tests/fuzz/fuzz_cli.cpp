@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: hill_crossing's command line (parse_cli). Input: the argument words after
 // the program name, separated by NUL bytes (a real argv word cannot hold a NUL; every other
 // byte, newline included, can reach the parser). Invariants, checked with __builtin_trap():

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: `hill_crossing merge` (merge_streams) on up to three documents held in
 // memory, read piece by piece as merge reads files. Input: the documents separated by NUL
 // bytes. In a document the byte 0x01 followed by bytes H, L and c stands for c repeated

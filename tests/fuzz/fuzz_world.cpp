@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target: the mock's world-parameter validation (mock::validate) and the worlds it
 // accepts. Input: every WorldParams field in a fixed order (see read_params), each as a tag byte
 // and its payload, then the commands of a few steps. A missing byte means "the default", so the

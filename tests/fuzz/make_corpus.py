@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Writes the seed corpus of a fuzz target into OUT (tests/fuzz/corpus/<target>/):
 
   make_corpus.py can  CAN_TOOL      OUT   frames the codec produced (`can_tool frames`)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # One tiny translation unit per public header (label `unit`): each includes only its header,
 # twice (the second inclusion proves the include guard), so every header compiles on its own.
 # Headers are globbed at configure time (CONFIGURE_DEPENDS: a header added later regenerates

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The header test passes by building: each generated translation unit includes one header.
 // Running it reports how many headers were checked.
 #include <cstdio>

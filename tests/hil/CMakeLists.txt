@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Hardware-in-the-loop tests on a real kernel CAN stack (label hil). Each CTest test is one
 # boot of user-mode Linux (tools/uml/run-in-uml.sh) running a host-built binary, or a native
 # run where the host kernel has vcan; skipped (exit 77) when neither is available.

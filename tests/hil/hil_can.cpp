@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hardware-in-the-loop checks on a real kernel CAN stack (vcan0, vcan1; run by
 // tools/uml/run-in-uml.sh in user-mode Linux, or natively where the host has vcan).
 // All checks share one boot, so they are one binary.

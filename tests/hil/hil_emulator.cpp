@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hardware-in-the-loop with the board emulator (one user-mode Linux boot, vcan0..vcan2):
 //   3. a whole 3-s-bot hill-crossing trial over CAN: 3 sbot_firmware --lockstep processes and one
 //      sbot_board_emulator --lockstep give the record of hill_crossing in-process with the same

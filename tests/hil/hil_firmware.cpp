@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // HIL 4 (fault part with the firmware): sbot_firmware runs on vcan0 in lockstep while this test
 // plays the boards. When the boards fall silent (an emulator killed), the firmware pauses its
 // controller and commands the safe state within 3 lockstep timeouts (HOST_STATUS stalled); when

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # hill_crossing's tests: command line and outputs (unit: no trial runs), runs, shards, merge
 # and the replay in headless Chromium (integration: a few short trials), and the benchmark.
 if(NOT TARGET hill_crossing)

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Benchmark (label bench): wall time of hill_crossing's default matrix (4 strategies x 4
 # scenarios x 20 trials x 3 s-bots = 320 trials) on 2 jobs; the goal is under 10 s.
 # usage: bench_default_matrix.sh HILL_CROSSING

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Is a PNG screenshot not blank? Decodes it with the standard library (zlib) only.
 
 usage: check_png.py FILE.png  -> exit 0 if the image has enough distinct colours and enough

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Test helpers: run hill_crossing as a child process (capturing status, stdout, stderr) and
 // a scratch directory that is removed afterwards.

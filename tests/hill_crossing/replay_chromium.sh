@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # The --replay page renders in headless Chromium: the page reports a successful first draw
 # (data-replay="ok" in the DOM), the console shows no error, and a screenshot is not blank.
 # usage: replay_chromium.sh HILL_CROSSING CHECK_PNG_PY. Exit 77 (CTest: skipped) without Chromium.

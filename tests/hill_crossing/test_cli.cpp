@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hill_crossing's command line: valid forms parse to the documented run (in process), and every
 // bad input exits 2 with one line on stderr naming the flag and what it accepts, leaving no
 // output file behind (as a child process). No trial runs here.

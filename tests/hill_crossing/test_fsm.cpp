@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // --print-fsm: the DOT of every strategy is accepted by Graphviz (dot -Tsvg), and the Mermaid
 // is a well-formed stateDiagram-v2 that declares every state and every declared transition.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hill_crossing's outputs on synthetic trial records (no trial runs): JSON records and their
 // reading back, merge (order, duplicates, foreign configs, strict reading), CSV, SVG and the
 // summary table. test_merge.cpp has merge's refusals of impossible and malformed files.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hill_crossing runs (few, short trials): results do not depend on --jobs, merged shards equal
 // the unsharded run, and the output files agree with each other.
 #include <catch2/catch.hpp>

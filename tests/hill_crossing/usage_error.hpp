@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Test helper: a program's rejection of a bad command line, as every user-facing program here
 // does it: exit status 2, one line on stderr that starts with the program's name and names the

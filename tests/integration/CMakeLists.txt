@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Closed-loop tests: controllers on the kinematic mock, through the experiment library.
 if(TARGET swarmbot_experiment)
   swarmbot_catch_test(test_closed_loop LABEL integration SOURCES test_closed_loop.cpp LIBS swarmbot::experiment)

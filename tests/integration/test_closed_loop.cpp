@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Closed loop on the kinematic mock: 3 s-bots, each strategy, flat ground and the 30 deg hill.
 // Every figure below is printed so the test log shows what the model gives.
 #include <catch2/catch.hpp>

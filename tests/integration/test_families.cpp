@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The two controller families: the refined controller with every refinement switched off is the
 // study's controller, trajectory for trajectory; and every refinement switch is wired, switching
 // it off alone changes some trajectory. What the study's controller does by construction.

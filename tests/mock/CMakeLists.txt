@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tests of the kinematic mock backend (swarmbot::hal_mock).
 swarmbot_catch_test(test_mock_unit LABEL unit
   SOURCES test_validation.cpp test_terrain.cpp test_placement.cpp test_kinematics.cpp

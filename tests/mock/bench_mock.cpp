@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench_mock: robot-steps per second of the kinematic mock at constant density.
 //
 // For each swarm size a square arena is sized for about 4 robots per m^2 and robots are placed

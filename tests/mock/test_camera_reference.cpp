@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The camera against a direct evaluation of its specification (camera_sensor.hpp's header):
 // every lit LED of every other robot within range, hidden when the sight line passes through a
 // third robot's disc, nearest first (squared distances equal to within the sort key's 1e-5

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bodies never overlap each other or the walls (beyond 1 mm), whatever they are told.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Same seed and same commands -> identical trajectories, bit for bit (trajectory_hash).
 #include <cstdint>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Gripping: geometry, readings, connection, release, merging; the force hook.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tracks, turret rotation and the uphill rule of a lone s-bot.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // MockHAL: the SBotHAL lifecycle and what read()/write() exchange with the world.
 #include <cmath>
 #include <limits>

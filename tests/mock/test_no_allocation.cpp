@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // step(), read() and write() do not allocate on the heap in steady state.
 #include <atomic>
 #include <cstdlib>

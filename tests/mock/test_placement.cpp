@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Start configuration: random, non-overlapping, inside the start zone, reproducible by seed.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sensor models: proximity, camera, accelerometer, light bearing.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SpatialGrid: queries visit exactly the items of the 3 x 3 cells, in (cell, index) order, whichever
 // sort the rebuild uses (counting sort for few cells, radix sort for many) and after rebuilds
 // that keep every item in its cell.

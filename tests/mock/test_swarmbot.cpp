@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rigid swarm-bots: least-squares twist, turret/track rotation in a swarm-bot, exact rigidity.
 #include <cmath>
 #include <vector>

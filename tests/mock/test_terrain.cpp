@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Terrain: the Hill primitive's profile, inclination and slope direction.
 #include <cmath>
 

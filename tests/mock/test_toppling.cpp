@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Toppling: the four required behaviours on real hill crossings, and what toppling does.
 #include <cmath>
 

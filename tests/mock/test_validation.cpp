@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bad world parameters are rejected with the parameter's name and a reason; nothing is clamped.
 #include <cmath>
 #include <cstring>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Package tests (label `package`): swarmbot as its users get it.
 #   package.install            cmake --install of this build into a fresh prefix (fixture), and
 #                              what it holds: headers, version.hpp, .pc without -std, DBC,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A consumer of swarmbot, built by the package tests with -fno-exceptions -fno-rtti -Werror:
 // it includes the umbrella header, runs a Controller against its own HAL for a few ticks and
 // checks that the run is deterministic.

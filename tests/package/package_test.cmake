@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Driver of the package tests (cmake -P). Steps, chosen with -DSTEP=...:
 #   install          cmake --install the current build into a fresh prefix PREFIX, and check
 #                    what it holds (headers, version.hpp, package files, .pc, DBC, toolchain

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Sanitizer run (label `integration`): the unit and integration tests rebuilt with the `asan`
 # preset's flags in a sub-build of this build tree and run there (run_asan.sh). Skipped when the
 # compiler is not GCC or Clang (the flags are theirs). The sub-build takes both cores.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # CTest `sanitizers.asan`: the unit and integration tests of the core, the mock, the SocketCAN
 # backend and the experiment, built in a sub-build with the `asan` preset's flags
 # (AddressSanitizer + UndefinedBehaviorSanitizer, -fno-sanitize-recover=all, leak detection)

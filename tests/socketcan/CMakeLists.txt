@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Unit tests of the SocketCAN backend: codec, table vs DBC (canmatrix), error decoding,
 # snapshot assembly; bench_can (label bench).
 add_executable(can_tool can_tool.cpp)

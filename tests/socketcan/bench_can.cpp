@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench_can: cost of the codec per control tick (host side: encode the commands and decode a
 // full tick of board frames into a SensorSnapshot; board side: the reverse), and the bus load
 // of the protocol computed from the message table.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Test helper: prints the protocol from the codec's own table, for the checks that compare it
 // with hal/socketcan/sbot.dbc through canmatrix.
 //   can_tool dbc            the DBC generated from the table

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Checks hal/socketcan/sbot.dbc with canmatrix, an independent DBC reader, against the codec.
 
   --tool CAN_TOOL      compare every message and signal with the codec's table (`can_tool

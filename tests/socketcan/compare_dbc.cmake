@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fails when the committed sbot.dbc differs from what the message table generates.
 execute_process(COMMAND ${TOOL} dbc OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

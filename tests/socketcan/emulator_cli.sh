@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # sbot_board_emulator's command line: every bad argument exits 2 with one line on stderr that
 # names it; --help exits 0; an interface that does not exist exits 1 with a clear message.
 #   emulator_cli.sh PATH/TO/sbot_board_emulator

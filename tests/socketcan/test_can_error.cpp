@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Error frames decode into typed errors; the ENOBUFS policy is bounded.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The codec: signal packing, saturation, validation, and round trips of commands and sensor
 // data through the frames (host side and board side).
 #include <catch2/catch.hpp>

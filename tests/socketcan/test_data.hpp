@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Random but in-range commands and sensor readings for the codec tests, the bench and the
 // HIL tests (seeded: the same seed gives the same data).

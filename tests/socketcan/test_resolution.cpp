@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The s-bot's resolution (swarmbot/signal_resolution.hpp) is exactly the CAN codec's round
 // trip: what MockHAL delivers (quantise_sensors) is, bit for bit, what SocketCanHAL decodes from
 // the board emulator's frames, and what MockHAL applies (quantise_commands) is what the

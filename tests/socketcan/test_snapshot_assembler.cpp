@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Snapshot assembly: ages, staleness, missing devices, malformed frames counted and ignored,
 // camera blob lists that are incomplete or out of order, board error flags; and the tick rules of
 // the end-to-end protection: every rejection class counted, a frame of the wrong tick never

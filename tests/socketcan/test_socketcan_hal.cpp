@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SocketCanHAL without a CAN interface: the concept, the lifecycle, and a clear error when the
 // interface does not exist (the HIL tests exercise it on a real kernel CAN stack).
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Drives one strategy machine from scripted Percepts, without any HAL: a state is tested by
 // what it commands and where it transits for the percepts it is given.

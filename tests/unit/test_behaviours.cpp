@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Motor behaviours that keep state across ticks: a connected s-bot's track steering.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Controller<Strategy, HAL>: the tick, the seeded RNG, and the fault escape to Safe Stop.
 #include <catch2/catch.hpp>
 

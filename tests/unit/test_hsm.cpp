@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The generic state-machine engine: hierarchy, transitions, entry-action requests, fault
 // escape, introspection and the event recorder.
 #include <catch2/catch.hpp>

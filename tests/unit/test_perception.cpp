@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // perceive(): SensorSnapshot -> Percepts.
 #include <catch2/catch.hpp>
 

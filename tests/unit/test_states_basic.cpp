@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The basic self-assembly response strategy's states, from scripted percepts: every sentence
 // of the seed's state list (Figures 2 and 3).
 #include <catch2/catch.hpp>

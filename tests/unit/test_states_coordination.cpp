@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Connected coordination's lead and follower extensions (Figure 9), from scripted percepts.
 #include <catch2/catch.hpp>
 

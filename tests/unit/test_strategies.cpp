@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The four strategies in two families: the study's machines have exactly the edges of the seed's
 // text (Figures 2, 5, 7, 9), the refined machines those plus each refinement's labelled edges.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The study family runs the seed's rules where ours differ; each case quotes the rule and checks
 // the refined family with every refinement on against it too.
 #include <catch2/catch.hpp>

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: MIT
 # Runs a command on a kernel with SocketCAN and vcan interfaces, and exits with its status.
 #
 #   tools/uml/run-in-uml.sh [--vcan N] [--timeout SECONDS] [--mem SIZE] -- COMMAND [ARG...]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Included by the cross toolchain files: lets find_package() use the host's header-only
 # packages (Debian's libeigen3-dev and catch2) in a cross build.
 #

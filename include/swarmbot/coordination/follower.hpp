@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Connected coordination, follower s-bot extension (Figure 9): every s-bot that did not seed
 // follows the instructions shown by the LEDs of the s-bot it grips (nearer the lead in a linear

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The states of connected coordination's lead and follower extensions (Figure 9), declared
 // ahead so that each state's transitions can name the others.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A hill met in Responsive Phototaxis and the lead's verdict on it (Figure 9: the swarm-bot's
 // axis perpendicular to the hill within 20 deg).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Connected coordination, lead s-bot extension (Figure 9): the s-bot that seeded the assembly
 // decides whether the swarm-bot meets a hill appropriately, and instructs the followers with

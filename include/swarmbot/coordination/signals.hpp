@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What lead and follower s-bots read from each other's LEDs (Figure 9): retreat (green),
 // rotation instructions (red and green halves), go (blue).

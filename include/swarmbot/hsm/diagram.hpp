@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Print a machine's diagram from its compile-time introspection, as Graphviz DOT or Mermaid.
 // The diagram is generated from the same tables the engine runs on, so it cannot drift from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A generic hierarchical state machine: states are types, a machine is an instance.
 //

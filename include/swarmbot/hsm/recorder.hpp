@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A fixed-capacity log of a machine's enter/exit/transition events, for tests that assert
 // exact sequences. Attach with Machine::set_recorder(&recorder); detach with nullptr. No heap.

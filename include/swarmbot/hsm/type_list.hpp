@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Compile-time lists of types: the vocabulary the state-machine engine is built from.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 #include "swarmbot/behaviours.hpp"
 #include "swarmbot/control_context.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The seed's states are templates over a strategy configuration X (see strategies.hpp), so
 // one set of state types serves every strategy: X decides what follows Wait.

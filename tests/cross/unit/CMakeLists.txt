@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Sub-project of the `cross` tests: swarmbot's unit tests (tests/unit/*.cpp) built for the
 # s-bot's ARMv5TE Linux and run under qemu. Configured by run_cross_unit.sh with
 # -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-linux-gnueabi.cmake.

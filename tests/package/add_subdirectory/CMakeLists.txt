@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Consumer that adds swarmbot's source tree with add_subdirectory().
 cmake_minimum_required(VERSION 3.25)
 project(swarmbot_add_subdirectory_consumer LANGUAGES CXX)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Consumer of an installed swarmbot, found with find_package(CONFIG) in a fresh prefix.
 # -DSWARMBOT_EXPECTED_PREFIX=<prefix>: fail unless swarmbot was found there (not elsewhere).
 # -DEXPECTED_POINTER_SIZE=<n>: fail unless this consumer's pointers have n bytes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must NOT compile: a transition the source state did not declare (the diagram would lie).
 #include "swarmbot/hsm/machine.hpp"
 

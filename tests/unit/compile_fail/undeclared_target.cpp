@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Must NOT compile: a transition to a state that is not part of the machine.
 #include "swarmbot/hsm/machine.hpp"
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Wrapper around the host's Catch2 package for cross builds (see ../host-packages.cmake).
 set(_swarmbot_host_catch2 /usr/lib/cmake/Catch2)
 include(${_swarmbot_host_catch2}/Catch2Config.cmake)

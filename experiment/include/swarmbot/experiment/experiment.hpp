@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The hill-crossing experiment: scenario, trial, aggregation, parallel runner.
 #include "swarmbot/experiment/runner.hpp"

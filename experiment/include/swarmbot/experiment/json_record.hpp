@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A trial record as JSON, and back: the one writer and reader of the record fields that
 // hill_crossing's --json files and sbot_board_emulator's --json file share, so that a run over

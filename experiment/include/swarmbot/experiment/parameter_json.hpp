@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Every parameter of a run as JSON ({"NAME": value, ...}, both tables, table order), and --params
 // files back: a flat object of that shape, or a --json document whose config holds one. For

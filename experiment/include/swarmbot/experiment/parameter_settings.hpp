@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // --set NAME=VALUE and --params FILE for programs: one lookup over the controller's parameter
 // table (swarmbot/parameter_table.hpp) and the mock's (hal/mock/parameter_table.hpp), with every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Trial lists, shards and parallel execution. Trial i of a cell (strategy x scenario) in a run
 // with seed S has trial seed S + i, so every strategy meets the same starting configurations

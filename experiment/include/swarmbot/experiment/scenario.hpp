@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What one hill-crossing trial is: a strategy, a scenario (hill slope and orientation, number
 // of s-bots, time limit, sensor noise, injected faults) and a seed; and the world it runs in.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The world flags a program takes to describe one trial (--hill-slope, --hill-angle, --robots,
 // --seed, --time-limit, --noise), checked against the experiment's limits: each error names its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Aggregation of trial records into the study's comparison table.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Run one hill-crossing trial: N controllers of one strategy on the kinematic mock.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Accelerometer model: the specific force of a robot at rest on the ground, in its turret frame
 // (x towards the gripper, y to the left, z up along the ground normal).

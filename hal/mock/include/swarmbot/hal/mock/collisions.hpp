@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Non-overlap of bodies and walls, resolved by projection.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Small 2-D helpers shared by the mock's models (double precision: world state must keep rigid
 // distances to 1e-6 m over thousands of ticks).

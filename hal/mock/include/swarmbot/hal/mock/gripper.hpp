@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The gripper: what lies between the jaws, what the gripper reads, and what its commands do.
 //

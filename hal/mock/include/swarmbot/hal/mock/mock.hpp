@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Umbrella header of the kinematic mock backend (target swarmbot::hal_mock).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // MockHAL: one robot's view of the mock world, satisfying swarmbot::SBotHAL.
 //

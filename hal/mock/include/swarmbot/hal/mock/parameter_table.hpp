@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The mock world's parameter table (arena, hill shape, s-bot body and devices, simulation, fault
 // injection), in the shape of swarmbot/parameter_info.hpp. Names are the ones validate() reports.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Every parameter of the kinematic mock, with its default, in one place.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // IR proximity model: 15 sensors on the turret ring, sensor k at bearing k * 24 deg
 // counter-clockwise from the gripper, each looking outwards within a cone of half-angle

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Uniform spatial grid over the arena for neighbour queries (camera, proximity, collisions).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Rigid swarm-bots: which robots form one body, and how a body moves.
 //

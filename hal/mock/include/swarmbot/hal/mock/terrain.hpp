@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The arena's ground: a height field built from primitives (hills), flat where none rises.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Quasi-static toppling of a body (lone s-bot or rigid swarm-bot).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // FNV-1a (64-bit) over quantised poses: a compact fingerprint of a whole run. Positions are
 // quantised to 0.1 mm and angles to 0.001 rad, so equal hashes mean equal trajectories at that

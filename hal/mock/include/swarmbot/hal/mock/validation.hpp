@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Validation of WorldParams: every invalid value is reported (which parameter, and why) and
 // nothing is clamped. World::create refuses parameters that do not pass.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The kinematic mock world: arena, terrain, light, s-bot bodies, rigid swarm-bots, and one
 // MockHAL per robot.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The mock world's state: parameters, terrain, every robot's body, the rigid bodies
 // (swarm-bots) they form, the commands each robot last wrote, and the spatial grid.

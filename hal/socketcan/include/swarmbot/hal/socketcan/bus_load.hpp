@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Bus load of the s-bot protocol, computed from the message table: frames and bits per robot
 // per tick, with the worst-case bit stuffing of classic CAN.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // RAII raw PF_CAN socket bound to one interface. Every call returns a CanError value; nothing
 // throws and nothing allocates (the interface name lives in a fixed buffer).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Typed encoding and decoding of the s-bot protocol: ActuatorCommands <-> command frames (host
 // side and board side), sensor values <-> board frames, every frame sealed with its E2E counter

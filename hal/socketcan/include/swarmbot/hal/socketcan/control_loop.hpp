@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What sbot_firmware's and sbot_board_emulator's 10 Hz loops share: SIGINT and SIGTERM set a
 // stop flag (the loop then ends cleanly), and the pacing on a monotonic clock.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Writes the message table as a Vector DBC file. hal/socketcan/sbot.dbc is this output,
 // committed; a test regenerates it and compares, and canmatrix reads it independently.

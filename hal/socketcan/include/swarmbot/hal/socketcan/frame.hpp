@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A classic CAN 2.0 frame as the codec sees it, independent of the Linux headers so that the
 // codec also builds for a board's microcontroller and for the fuzzer.

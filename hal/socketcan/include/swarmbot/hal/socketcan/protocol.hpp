@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The s-bot CAN protocol: the one message table from which the codec works and from which
 // hal/socketcan/sbot.dbc is generated (tests/socketcan checks the committed DBC against this

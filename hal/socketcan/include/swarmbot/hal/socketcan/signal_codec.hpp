@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Generic signal packing driven by the message table: raw bits <-> physical values.
 // No allocation, no exceptions; constexpr where the language allows.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Host side: builds SensorSnapshots from the boards' frames.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // SocketCanHAL: the s-bot's boards over one SocketCAN interface, as an SBotHAL.
 //
