@@ -31,6 +31,22 @@ target_link_libraries(hill_crossing_lib PUBLIC swarmbot::experiment swarmbot_pro
 find_package(Threads REQUIRED)
 target_link_libraries(hill_crossing_lib PUBLIC Threads::Threads)
 swarmbot_warnings(hill_crossing_lib)
+# --json's config names the commit the build was configured from (re-run cmake to refresh it).
+find_package(Git QUIET)
+set(swarmbot_git_commit unknown)
+if(GIT_FOUND)
+  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" rev-parse HEAD
+                  OUTPUT_VARIABLE head RESULT_VARIABLE head_rc ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${PROJECT_SOURCE_DIR}" status --porcelain --untracked-files=no
+                  OUTPUT_VARIABLE changes RESULT_VARIABLE status_rc ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(head_rc EQUAL 0 AND head MATCHES "^[0-9a-f]+$")
+    set(swarmbot_git_commit "${head}")
+    if(status_rc EQUAL 0 AND NOT changes STREQUAL "")
+      string(APPEND swarmbot_git_commit "-dirty")
+    endif()
+  endif()
+endif()
+set_source_files_properties(json_io.cpp PROPERTIES COMPILE_DEFINITIONS "SWARMBOT_GIT_COMMIT=\"${swarmbot_git_commit}\"")
 
 add_executable(hill_crossing main.cpp)
 target_link_libraries(hill_crossing PRIVATE hill_crossing_lib)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swarmbot/experiment/parameter_json.hpp"
+#include "swarmbot/version.hpp"
 
 namespace swarmbot::hill_crossing {
 
@@ -41,6 +42,15 @@ ex::ControllerSpec controller_from_json(const json& j) {
     return ex::ControllerSpec{*f, ex::refinements_from_json(j.at("refinements"))};
 }
 
+// The build a file came from: swarmbot's version and the git commit of the source tree when the
+// build was configured ("unknown" outside a git checkout; "-dirty" with uncommitted changes).
+json build_to_json() {
+#ifndef SWARMBOT_GIT_COMMIT
+#define SWARMBOT_GIT_COMMIT "unknown"
+#endif
+    return json{{"swarmbot_version", swarmbot::version_string}, {"git_commit", SWARMBOT_GIT_COMMIT}};
+}
+
 json config_to_json(const RunConfig& c) {
     json controllers = json::array();
     for (const ex::ControllerSpec& ctl : c.controllers) controllers.push_back(controller_to_json(ctl));
@@ -57,7 +67,8 @@ json config_to_json(const RunConfig& c) {
                 {"seed", c.seed},
                 {"trials_total", c.controllers.size() * c.strategies.size() * c.scenarios.size() * c.trials_per_cell},
                 {"shard", c.sharded() ? json{{"k", c.shard_k}, {"n", c.shard_n}} : json(nullptr)},
-                {"parameters", ex::parameters_to_json(c.settings)}};
+                {"parameters", ex::parameters_to_json(c.settings)},
+                {"build", build_to_json()}};
 }
 
 std::optional<std::string> config_from_json(const json& j, RunConfig& out) {

@@ -25,6 +25,8 @@ using json = ex::record_json;  // nlohmann::ordered_json
 inline constexpr int json_format_version = 1;
 
 json trial_to_json(const ex::TrialRecord& r);
+// swarmbot's version and the git commit the build was configured from (`config.build`).
+json build_to_json();
 json config_to_json(const RunConfig& c);
 json summary_to_json(const std::vector<ex::CellSummary>& cells);
 json run_document(const RunConfig& c, const std::vector<ex::TrialRecord>& records);

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "merge_helpers.hpp"
+#include "swarmbot/version.hpp"
 #include "summary_tally.hpp"
 #include "trial_list.hpp"
 
@@ -76,4 +77,12 @@ TEST_CASE("the trial list gives RunConfig::trials() by index, and its size for t
         CHECK(list.run_size().trials == listed.size());
         CHECK(list.run_size().robot_seconds == Approx(robot_seconds));
     }
+}
+
+TEST_CASE("a run's config names the build: swarmbot's version and the commit it was configured from") {
+    const json build = config_to_json(small_config()).at("build");
+    CHECK(build.at("swarmbot_version").get<std::string>() == swarmbot::version_string);
+    const std::string commit = build.at("git_commit").get<std::string>();
+    const bool hex = commit.size() >= 40 && commit.find_first_not_of("0123456789abcdef") >= 40;
+    CHECK((commit == "unknown" || (hex && (commit.size() == 40 || commit.substr(40) == "-dirty"))));
 }
