@@ -176,7 +176,7 @@ const char* footer() {
            "  hill_crossing merge FILE... --json OUT      combine --json files of the shards of one run\n"
            "  hill_crossing ablate [run flags]             each refinement's effect: the refined controller\n"
            "                                              without it, the study's with only it (paired trials;\n"
-           "                                              default: the steep cells, 50 trials)\n"
+           "                                              default: the steep cells, 20 trials)\n"
            "  hill_crossing sweep NAME=V1,V2,... [run flags]   the run once per value of a parameter\n"
            "  hill_crossing --print-fsm STRATEGY [--controller study|refined] [--format dot|mermaid]\n"
            "  hill_crossing --list-refinements [--format text|markdown]\n"
@@ -206,7 +206,7 @@ void add_options(CLI::App& app, Values& v, Options& o) {
     o.slope = text("--hill-slope", v.hill_slope, "DEG", "hill slope, 0 = flat; default 0");
     o.angle = text("--hill-angle", v.hill_angle, "DEG", "ridge orientation, 0 = met straight on; default 0");
     o.robots = text("--robots", v.robots, "N", "s-bots per trial; default 3");
-    o.trials = text("--trials", v.trials, "N", "trials per strategy and scenario; default 20 (ablate: 50)");
+    o.trials = text("--trials", v.trials, "N", "trials per strategy and scenario; default 20");
     o.seed = text("--seed", v.seed, "S", "base seed: trial i uses S + i; default 1");
     o.time = text("--time-limit", v.time_limit, "SECONDS", "simulated time limit per trial; default 600");
     o.jobs = text("--jobs", v.jobs, "N", "trials run in parallel; default the number of cores");
@@ -583,7 +583,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
     const bool ablating = c.mode == Mode::ablate;
     const std::vector<ex::Scenario> defaults =
         ablating ? steep_cells() : std::vector<ex::Scenario>(std::begin(ex::default_scenarios), std::end(ex::default_scenarios));
-    if (auto e = parse_trials(v, o, c, defaults, ablating ? 50 : ex::default_trials_per_cell)) return error_result(*e);
+    if (auto e = parse_trials(v, o, c, defaults, ex::default_trials_per_cell)) return error_result(*e);
     if (ablating) {
         c.ablated = Refinements::all();
         std::string error;

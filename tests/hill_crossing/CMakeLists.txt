@@ -16,6 +16,10 @@ swarmbot_catch_test(test_hill_crossing_runs LABEL integration SOURCES test_runs.
 target_compile_definitions(test_hill_crossing_runs PRIVATE ${hc_exe_define})
 add_dependencies(test_hill_crossing_runs hill_crossing)
 
+swarmbot_catch_test(test_hill_crossing_controls LABEL integration SOURCES test_controls.cpp LIBS hill_crossing_lib)
+target_compile_definitions(test_hill_crossing_controls PRIVATE ${hc_exe_define})
+add_dependencies(test_hill_crossing_controls hill_crossing)
+
 # Skipped (exit 77) with a message where /usr/bin/chromium is absent.
 add_test(NAME hill_crossing:replay_renders_in_headless_chromium
   COMMAND /bin/sh ${CMAKE_CURRENT_SOURCE_DIR}/replay_chromium.sh $<TARGET_FILE:hill_crossing>
