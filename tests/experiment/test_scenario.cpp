@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "swarmbot/experiment/scenario.hpp"
+#include "swarmbot/experiment/trial.hpp"
 
 using namespace swarmbot;
 using namespace swarmbot::experiment;
@@ -128,4 +129,14 @@ TEST_CASE("scenario: scenarios that differ only in their faults are different ce
     b = a;
     b.faults.gripper_failure_probability = 0.2;
     CHECK_FALSE(a == b);
+}
+
+TEST_CASE("trial: times are the tick count in tenths of a second, correctly rounded (2.3 s, not 2.3000000000000003)") {
+    const TrialRecord r = run_trial(TrialSpec{StrategyId::preemptive, Scenario{}, 2});
+    REQUIRE(r.success);
+    REQUIRE(r.completion_time_s);
+    REQUIRE(r.time_to_assemble_s);
+    CHECK(*r.completion_time_s == static_cast<double>(r.ticks) / 10.0);
+    const double assembled_ticks = std::round(*r.time_to_assemble_s * 10.0);
+    CHECK(*r.time_to_assemble_s == assembled_ticks / 10.0);
 }

@@ -110,7 +110,8 @@ public:
     }
 
     std::uint64_t tick() const { return s_->tick; }
-    double time() const { return static_cast<double>(s_->tick) * control_period; }
+    // Seconds since the start: tick / 10 (2.3 s at tick 23, where tick * 0.1 reads 2.3000000000000003).
+    double time() const { return static_cast<double>(s_->tick) / control_rate; }
     std::uint64_t trajectory_hash() const {
         s_->absorb_poses_through(s_->size());
         return s_->hash.value();

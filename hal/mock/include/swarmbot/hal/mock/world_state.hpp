@@ -25,6 +25,7 @@
 namespace swarmbot::mock {
 
 inline constexpr double control_period = 0.1;  // s, the s-bot's 10 Hz control step (docs/sbot.md)
+inline constexpr double control_rate = 10.0;   // Hz, 1 / control_period: tick / rate is the correctly rounded time
 inline constexpr double gravity = 9.81;        // m/s^2
 
 // Where a gripper's jaws are moving: they take time to close and to open (sbot.gripper_jaw_speed).
