@@ -331,3 +331,21 @@ TEST_CASE("hsm: DOT and Mermaid diagrams list every state by name and every decl
     for (std::size_t p = mer.find("-->"); p != std::string::npos; p = mer.find("-->", p + 1)) ++arrows;
     CHECK(arrows == hsm::edge_count<M> + 2);  // edges + top-level and composite initial markers
 }
+
+TEST_CASE("hsm: a state's path names its ancestors, and a short buffer is cut but terminated") {
+    char buf[64];
+    CHECK(M::state_path(M::id_of<Cruising>, buf, sizeof buf) == std::string("Running / Cruising").size());
+    CHECK(std::string(buf) == "Running / Cruising");
+    M::state_path(M::id_of<Idle>, buf, sizeof buf);
+    CHECK(std::string(buf) == "Idle");
+    char small[8];
+    CHECK(M::state_path(M::id_of<Cruising>, small, sizeof small) == 18);
+    CHECK(std::string(small) == "Running");
+    Ctx c;
+    M m;
+    m.active_path(buf, sizeof buf);
+    CHECK(std::string(buf) == "(not started)");
+    m.start<Braking>(c);
+    m.active_path(buf, sizeof buf);
+    CHECK(std::string(buf) == "Running / Braking");
+}

@@ -200,6 +200,27 @@ public:
     }
     StateId active() const { return active_; }
     const char* active_name() const { return active_ == no_state ? "(not started)" : names_[active_]; }
+    // The full path of state `s` from its top-level ancestor, joined by " / " ("Lead / Rotate"),
+    // written to out[0, size) and always terminated; returns the length it needed (as snprintf).
+    static std::size_t state_path(StateId s, char* out, std::size_t size) {
+        std::array<StateId, state_count> chain{};
+        std::size_t depth_n = 0;
+        for (StateId a = s; a != no_state && depth_n < state_count; a = parent(a)) chain[depth_n++] = a;
+        std::size_t n = 0;
+        const auto put = [&](const char* text) {
+            for (; *text != '\0'; ++text, ++n)
+                if (n + 1 < size) out[n] = *text;
+        };
+        if (depth_n == 0) put("(not started)");
+        while (depth_n > 0) {
+            put(names_[chain[--depth_n]]);
+            if (depth_n > 0) put(" / ");
+        }
+        if (size > 0) out[n < size ? n : size - 1] = '\0';
+        return n;
+    }
+    // state_path() of the active leaf.
+    std::size_t active_path(char* out, std::size_t size) const { return state_path(active_, out, size); }
     bool in_fault() const { return in_fault_; }
     bool transition_chain_overflowed() const { return overflowed_; }
 
