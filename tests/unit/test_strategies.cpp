@@ -175,3 +175,15 @@ TEST_CASE("refinement names are unique and parse back") {
     CHECK(Refinements::all().size() == refinement_count);
     CHECK(Refinements::all().without(Refinement::lone_lead).size() == refinement_count - 1);
 }
+
+TEST_CASE("strategies: the lead's and the follower's Rotate share a leaf name but not a path") {
+    using M = strategy_machine<strategies::Coordination>;
+    using X = strategies::Coordination;
+    char lead[96], follower[96];
+    M::state_path(M::id_of<LeadRotate<X>>, lead, sizeof lead);
+    M::state_path(M::id_of<FollowerRotate<X>>, follower, sizeof follower);
+    CHECK(std::string(M::state_name(M::id_of<LeadRotate<X>>)) == std::string(M::state_name(M::id_of<FollowerRotate<X>>)));
+    CHECK(std::string(lead) != std::string(follower));
+    CHECK(std::string(lead).find("Lead s-bot / Rotate") != std::string::npos);
+    CHECK(std::string(follower).find("Follower s-bot / Rotate") != std::string::npos);
+}
