@@ -59,7 +59,7 @@ function(swarmbot_fuzz_target name)
 endfunction()
 
 set(hc_dir "${PROJECT_SOURCE_DIR}/examples/hill_crossing")
-set(core_includes "${PROJECT_SOURCE_DIR}/include")
+set(core_includes "${PROJECT_SOURCE_DIR}/include" "${SWARMBOT_GENERATED_INCLUDE_DIR}")
 
 # The CAN frame decoder and snapshot assembler.
 if(TARGET swarmbot::hal_socketcan)
