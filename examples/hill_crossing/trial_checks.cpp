@@ -59,7 +59,6 @@ std::optional<std::string> impossible_outcome(const ex::TrialRecord& r) {
         return field("time_limit_s") + number(r.scenario.time_limit_s) + " s, not in (0, 86400]";
     const std::size_t robots = r.scenario.robots;
     const std::uint64_t limit = ex::TrialTracker::tick_limit(r.scenario);
-    const double period = mock::control_period;
     const std::string of_robots = " of " + std::to_string(robots) + " s-bots";
     if (r.failure == ex::Failure::invalid) return field("failure") + "\"invalid\": the trial did not run";
     if (robots < 1) return field("robots") + "0";
@@ -75,7 +74,7 @@ std::optional<std::string> impossible_outcome(const ex::TrialRecord& r) {
     if (r.time_to_assemble_s.has_value() != (r.swarmbot_size >= 2))
         return field("time_to_assemble_s") + (r.time_to_assemble_s ? "a time" : "no time") +
                " with a largest swarm-bot of " + std::to_string(r.swarmbot_size);
-    if (r.completion_time_s && *r.completion_time_s > static_cast<double>(limit) * period)
+    if (r.completion_time_s && *r.completion_time_s > mock::seconds_of(limit))
         return field("completion_time_s") + number(*r.completion_time_s) + " s, beyond the time limit of " +
                number(r.scenario.time_limit_s) + " s";
     if (r.ticks < 1 || r.ticks > limit)
@@ -84,7 +83,7 @@ std::optional<std::string> impossible_outcome(const ex::TrialRecord& r) {
     if (r.failure == ex::Failure::timeout && r.ticks != limit)
         return field("ticks") + "a timeout after " + std::to_string(r.ticks) + " ticks, not at the limit of " +
                std::to_string(limit);
-    const double end = static_cast<double>(r.ticks) * period;  // as the mock's World::time()
+    const double end = mock::seconds_of(r.ticks);  // as the mock's World::time()
     if (r.completion_time_s && *r.completion_time_s != end)
         return field("completion_time_s") + number(*r.completion_time_s) + " s, not the time of its last tick " +
                std::to_string(r.ticks) + " (" + number(end) + " s)";

@@ -38,7 +38,7 @@ bool complete_json(const std::string& text) {
     return !j.is_discarded() && j.contains("config") && j.contains("trials");
 }
 bool complete_header(const std::string& text) {
-    return text.rfind("#pragma once", 0) == 0 && text.find("PerceptronWeights") != std::string::npos &&
+    return text.rfind("// SPDX-License-Identifier: MIT\n#pragma once", 0) == 0 && text.find("PerceptronWeights") != std::string::npos &&
            text.size() > 100 && text.back() == '\n';
 }
 

@@ -110,8 +110,8 @@ public:
     }
 
     std::uint64_t tick() const { return s_->tick; }
-    // Seconds since the start: tick / 10 (2.3 s at tick 23, where tick * 0.1 reads 2.3000000000000003).
-    double time() const { return static_cast<double>(s_->tick) / control_rate; }
+    // Seconds since the start (seconds_of the tick count).
+    double time() const { return seconds_of(s_->tick); }
     std::uint64_t trajectory_hash() const {
         s_->absorb_poses_through(s_->size());
         return s_->hash.value();

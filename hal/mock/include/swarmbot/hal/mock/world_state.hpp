@@ -25,7 +25,10 @@
 namespace swarmbot::mock {
 
 inline constexpr double control_period = 0.1;  // s, the s-bot's 10 Hz control step (docs/sbot.md)
-inline constexpr double control_rate = 10.0;   // Hz, 1 / control_period: tick / rate is the correctly rounded time
+inline constexpr double control_rate = 10.0;   // Hz, 1 / control_period
+// The time at the end of tick `ticks`, in seconds: ticks / 10, correctly rounded (2.3 at tick 23,
+// where ticks * 0.1 gives 2.3000000000000003). World::time() and the record checks use it.
+constexpr double seconds_of(std::uint64_t ticks) { return static_cast<double>(ticks) / control_rate; }
 inline constexpr double gravity = 9.81;        // m/s^2
 
 // Where a gripper's jaws are moving: they take time to close and to open (sbot.gripper_jaw_speed).
