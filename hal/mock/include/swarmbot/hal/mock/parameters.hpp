@@ -107,8 +107,8 @@ struct SbotParams {
     // Share of its commanded track speed that an s-bot's tracks achieve while it belongs to a
     // swarm-bot (swarmbot.hpp, track_drive), in (0, 1]. Calibrated, not measured: the kinematic
     // mock has no forces, and connected s-bots load each other's motors through the gripper
-    // joint; the study's flat-ground finding (preemptive at least 20% slower) bounds it
-    // (docs/calibration.md gives the sweep and the choice).
+    // joint; the study's flat-ground finding on preemptive self-assembly bounds it
+    // (docs/calibration.md gives the bound, the sweep and the choice).
     double connected_drive_efficiency = 0.9;
     double camera_range = 0.5;      // m, observer centre to LED (docs/sbot.md: about 50 cm)
     // Modelling choice: LEDs on the far side of another robot's own ring are seen too (the spec
