@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -40,6 +41,7 @@ constexpr Accepts accepted[] = {
     {"--hill-slope", "a number of degrees in [0, 60)"},
     {"--hill-angle", "a number of degrees in [-360, 360], the ridge not within 5 deg of parallel to the start->light axis"},
     {"--robots", "an integer in [1, 1000]"},
+    {"--robots-sweep", "group sizes, comma-separated, each an integer in [1, 1000]"},
     {"--trials", "an integer in [1, 1000000]"},
     {"--seed", "an integer in [0, 18446744073709551615]"},
     {"--time-limit", "a number of seconds in (0, 86400]"},
@@ -148,7 +150,7 @@ CliResult from_parse_error(const CLI::ParseError& e, const std::vector<std::stri
 }
 
 struct Values {
-    std::string strategy, hill_slope, hill_angle, robots, trials, seed, time_limit, jobs, shard, json, csv, svg,
+    std::string strategy, hill_slope, hill_angle, robots, robots_sweep, trials, seed, time_limit, jobs, shard, json, csv, svg,
         replay, noise, print_fsm, format, merge_json, controller, without, only, params;
     std::vector<std::string> merge_files, sets, sweep_args;
     bool list_refinements = false, list_parameters = false, yes = false;
@@ -160,9 +162,11 @@ const char* footer() {
            "obliquely (angle 60)} x --trials (default 20) trials x 3 s-bots, for both controllers: the study's\n"
            "(its controller text, literally) and the refined one (the study's plus our refinements, see\n"
            "--list-refinements). With any scenario flag it runs that one scenario (defaults: slope 0, angle 0,\n"
-           "3 s-bots). Trial i of each cell uses seed S + i, so results do not depend on --jobs or --shard, and\n"
-           "both controllers meet the same starting positions. A trial succeeds when every s-bot is inside the\n"
-           "target zone before the time limit (default 600 s of simulated time); it fails when an s-bot topples\n"
+           "3 s-bots); --robots-sweep N,N,... runs them once per group size instead. Trial i of each cell uses\n"
+           "seed S + i, so results do not depend on --jobs or --shard, and both controllers meet the same\n"
+           "starting positions. A trial succeeds when every s-bot is inside the target zone (a disc around the\n"
+           "light that holds a line of the whole group: 0.3 m for up to 3 s-bots, 0.12 m more per s-bot beyond)\n"
+           "before the time limit (default 600 s of simulated time); it fails when an s-bot topples\n"
            "(\"toppled\") or at the limit (\"timeout\").\n"
            "\n"
            "--json and --csv are written to a temporary file as the trials end, --svg and --replay at the end;\n"
@@ -194,7 +198,7 @@ namespace {
 
 // The options of the main form; subcommands fall through to them (ablate, sweep).
 struct Options {
-    CLI::Option *strategy, *slope, *angle, *robots, *trials, *seed, *time, *jobs, *shard, *json, *csv, *svg, *replay, *noise,
+    CLI::Option *strategy, *slope, *angle, *robots, *robots_sweep, *trials, *seed, *time, *jobs, *shard, *json, *csv, *svg, *replay, *noise,
         *fsm, *format, *controller, *without, *only, *set, *params, *list_refinements, *list_parameters, *yes;
 };
 
@@ -206,6 +210,7 @@ void add_options(CLI::App& app, Values& v, Options& o) {
     o.slope = text("--hill-slope", v.hill_slope, "DEG", "hill slope, 0 = flat; default 0");
     o.angle = text("--hill-angle", v.hill_angle, "DEG", "ridge orientation, 0 = met straight on; default 0");
     o.robots = text("--robots", v.robots, "N", "s-bots per trial; default 3");
+    o.robots_sweep = text("--robots-sweep", v.robots_sweep, "N,N,...", "run the scenarios once per group size");
     o.trials = text("--trials", v.trials, "N", "trials per strategy and scenario; default 20");
     o.seed = text("--seed", v.seed, "S", "base seed: trial i uses S + i; default 1");
     o.time = text("--time-limit", v.time_limit, "SECONDS", "simulated time limit per trial; default 600");
@@ -233,7 +238,7 @@ void add_options(CLI::App& app, Values& v, Options& o) {
 // Every option of a run (what merge, --print-fsm and the lists do not accept).
 std::vector<std::pair<CLI::Option*, const char*>> run_flags(const Options& o) {
     return {{o.strategy, "--strategy"}, {o.slope, "--hill-slope"}, {o.angle, "--hill-angle"}, {o.robots, "--robots"},
-            {o.trials, "--trials"},     {o.seed, "--seed"},        {o.time, "--time-limit"},  {o.jobs, "--jobs"},
+            {o.robots_sweep, "--robots-sweep"}, {o.trials, "--trials"},     {o.seed, "--seed"},        {o.time, "--time-limit"},  {o.jobs, "--jobs"},
             {o.shard, "--shard"},       {o.json, "--json"},        {o.csv, "--csv"},          {o.svg, "--svg"},
             {o.replay, "--replay"},     {o.noise, "--noise"},      {o.without, "--without"},  {o.only, "--only"},
             {o.set, "--set"},           {o.params, "--params"},    {o.yes, "--yes"}};
@@ -314,6 +319,32 @@ std::optional<std::string> parse_settings(const Values& v, const Options& o, Run
     return std::nullopt;
 }
 
+// --robots-sweep's list: group sizes in [1, max_robots], comma-separated, none repeated.
+std::optional<std::vector<std::size_t>> parse_group_sizes(const std::string& text) {
+    std::vector<std::size_t> sizes;
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+        const std::size_t end = std::min(text.find(',', begin), text.size());
+        const auto n = ex::parse_flag_integer(std::string_view(text).substr(begin, end - begin), ex::max_robots);
+        if (!n || *n < 1 || std::find(sizes.begin(), sizes.end(), *n) != sizes.end()) return std::nullopt;
+        sizes.push_back(static_cast<std::size_t>(*n));
+        begin = end + 1;
+    }
+    return sizes;
+}
+
+// Each scenario once per group size, size-major (the findings table's column order).
+std::vector<ex::Scenario> sized_scenarios(const std::vector<ex::Scenario>& scenarios, const std::vector<std::size_t>& sizes) {
+    std::vector<ex::Scenario> out;
+    for (std::size_t n : sizes) {
+        for (ex::Scenario sc : scenarios) {
+            sc.robots = n;
+            out.push_back(sc);
+        }
+    }
+    return out;
+}
+
 // The scenario flags, --trials, --seed, --jobs and --shard of a run.
 std::optional<std::string> parse_trials(const Values& v, const Options& o, Cli& c,
                                         const std::vector<ex::Scenario>& default_scenarios, std::size_t default_trials) {
@@ -342,6 +373,12 @@ std::optional<std::string> parse_trials(const Values& v, const Options& o, Cli& 
         one.robots = static_cast<std::size_t>(*n);
     }
     cfg.scenarios = o.slope->count() + o.angle->count() + o.robots->count() > 0 ? std::vector<ex::Scenario>{one} : default_scenarios;
+    if (o.robots_sweep->count() > 0) {
+        if (o.robots->count() > 0) return fail("--robots-sweep", "not accepted with --robots").error.message;
+        const auto sizes = parse_group_sizes(v.robots_sweep);
+        if (!sizes) return bad_value("--robots-sweep", v.robots_sweep).error.message;
+        cfg.scenarios = sized_scenarios(cfg.scenarios, *sizes);
+    }
     if (o.time->count() > 0) {
         auto x = ex::parse_flag_number(v.time_limit);
         if (!x || !(*x > 0.0) || *x > ex::max_time_limit_s) return bad_value("--time-limit", v.time_limit).error.message;
@@ -379,8 +416,9 @@ std::optional<std::string> parse_trials(const Values& v, const Options& o, Cli& 
         cfg.shard_n = static_cast<std::size_t>(*n);
     }
     // Every scenario must make a valid mock world (e.g. the s-bots must fit in the start zone).
+    const char* robots_flag = o.robots_sweep->count() > 0 ? "--robots-sweep" : "--robots";
     for (const ex::Scenario& sc : cfg.scenarios) {
-        if (auto e = ex::check_scenario_world(sc, cfg.seed)) return *e;
+        if (auto e = ex::check_scenario_world(sc, cfg.seed, {}, robots_flag)) return *e;
     }
     return std::nullopt;
 }

@@ -52,6 +52,9 @@ struct GripInvitation {
     int release_ticks = 0;            // > 0 while asking a second gripper to let go
     float release_bearing = 0.0f;     // turret frame: where the second gripper is
     int untouched_ticks = 0;          // connected states: ticks running with no red LED on the ring
+    int unseen_ticks = 0;             // connected states: ticks running with no LED within axis range
+    int stalled_ticks = 0;            // connected steering: ticks running its error stood still, unaligned
+    float last_steer_error = 0.0f;    // that error on the last steering tick
 };
 
 // The invitation rules a strategy runs: linear_invitation, and branch_release's request.

@@ -3,6 +3,7 @@
 // What every state sees in one control tick.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "swarmbot/accelerometer_noise.hpp"
@@ -56,10 +57,37 @@ struct ControlContext {
         return !percepts.gripper.connected && !memory.invitation.gripped_by_another &&
                memory.invitation.untouched_ticks >= params.alone_confirm_ticks;
     }
-    // Count the ticks running on which nothing touched this s-bot's ring (alone()).
+    // Alone as lone_steering reads it: alone(), or no LED of another s-bot within
+    // Parameters::axis_led_range for alone_confirm_ticks ticks running (a seed whose only gripper
+    // let go: nothing that grips it could stay unseen so long).
+    // Or, not gripping, its connected steering's error stood still while unaligned for three
+    // times alone_confirm_ticks: turning its tracks turned its turret instead, so nothing holds it.
+    bool steers_alone() const {
+        const behaviours::GripInvitation& v = memory.invitation;
+        return alone() || (!percepts.gripper.connected &&
+                           (v.unseen_ticks >= params.alone_confirm_ticks || v.stalled_ticks >= 3 * params.alone_confirm_ticks));
+    }
+    // Count the ticks running on which steering towards `bearing` stood unaligned with an error
+    // that did not change, while nothing else made it alone (steers_alone()). Sticky once counted
+    // out, until it grips or is alone for another reason.
+    void note_steering_error(float bearing) {
+        behaviours::GripInvitation& v = memory.invitation;
+        const float error = wrap_angle(bearing - percepts.turret_angle);
+        const bool unaligned = std::cos(error) <= 0.7f, still = std::fabs(wrap_angle(error - v.last_steer_error)) < 0.01f;
+        if (percepts.gripper.connected || alone() || v.unseen_ticks >= params.alone_confirm_ticks) {
+            v.stalled_ticks = 0;
+        } else if (v.stalled_ticks < 3 * params.alone_confirm_ticks) {
+            v.stalled_ticks = unaligned && still ? v.stalled_ticks + 1 : 0;
+        }
+        v.last_steer_error = error;
+    }
+    // Count the ticks running on which nothing touched this s-bot's ring (alone()) and on which
+    // no other s-bot's LED was near (steers_alone()).
     void note_ring_contact() {
         int& untouched = memory.invitation.untouched_ticks;
         untouched = (percepts.gripper.connected || percepts.red_attached()) ? 0 : std::min(untouched + 1, params.alone_confirm_ticks);
+        int& unseen = memory.invitation.unseen_ticks;
+        unseen = (percepts.neighbours_seen || percepts.red_attached()) ? 0 : std::min(unseen + 1, params.alone_confirm_ticks);
     }
 };
 
@@ -95,11 +123,14 @@ bool on_slope(const ControlContext& c) {
 template <class X>
 void steer_connected(ControlContext& c, float bearing, float speed) {
     c.note_ring_contact();
-    if (uses<X>(c, Refinement::lone_steering) && c.alone()) {
-        c.memory.tracks = behaviours::TrackSteering{};  // a new motion if it is gripped later
-        behaviours::head_towards(c.command, c.percepts, c.params, bearing, speed);
-        behaviours::align_tracks_with_turret(c.command, c.percepts, c.params);
-        return;
+    if (uses<X>(c, Refinement::lone_steering)) {
+        c.note_steering_error(bearing);
+        if (c.steers_alone()) {
+            c.memory.tracks = behaviours::TrackSteering{};  // a new motion if it is gripped later
+            behaviours::head_towards(c.command, c.percepts, c.params, bearing, speed);
+            behaviours::align_tracks_with_turret(c.command, c.percepts, c.params);
+            return;
+        }
     }
     if (uses<X>(c, Refinement::connected_start_hold)) {
         c.memory.tracks.steer(c.command, c.percepts, c.params, c.tick, bearing, speed);

@@ -185,6 +185,14 @@ inline constexpr detail::Row controller_parameters[] = {
         "a chain of three turns at a few deg/s", "Rotate's speed as a fraction of max_track_speed"),
     detail::integer<&detail::P::advance_confirm_ticks>("advance_confirm_ticks", "ticks", detail::closed(1, 1000), detail::choice,
         "all of the lead's two or three green LEDs missed on two ticks running is rare", "advance_confirmation: ticks of 'only red in front' before advancing"),
+    detail::real<&detail::P::signal_timeout>("signal_timeout", "s", detail::closed(0.0, 3600.0), detail::choice,
+        "ten lead retreats; a lead's Rotate of a chain of ten through 180 deg takes about 40 s",
+        "signal_timeout: a follower's Anti Phototaxis or Rotate, or a lead's Rotate, ends after this long"),
+    detail::real<&detail::P::lonely_aggregate_time>("lonely_aggregate_time", "s", detail::closed(0.0, 3600.0), detail::choice,
+        "a random walk covers the default arena's start half in about this long",
+        "lonely_seed: Aggregate with neither red nor green seen this long becomes a seed"),
+    detail::real<&detail::P::blocked_approach_time>("blocked_approach_time", "s", detail::closed(0.0, 3600.0), detail::choice,
+        "as self_assemble_stuck_time", "blocked_approach: approaching red into an obstacle this long goes on to Self Assemble"),
 };
 inline constexpr std::size_t controller_parameter_count = sizeof controller_parameters / sizeof controller_parameters[0];
 

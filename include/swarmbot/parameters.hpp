@@ -93,6 +93,9 @@ struct Parameters {
     float lead_retreat_duration = 6.0f;               // s; the lead's Anti Phototaxis timeout
     float rotate_speed_fraction = 0.5f;
     int advance_confirm_ticks = 3;                    // advance_confirmation: ticks of "only red in front"
+    float signal_timeout = 60.0f;                     // s; signal_timeout: longest wait for a lead's signal
+    float lonely_aggregate_time = 30.0f;              // s; lonely_seed: Aggregate without red or green this long
+    float blocked_approach_time = 5.0f;               // s; blocked_approach: red approached into an obstacle this long
 };
 
 // A duration in control ticks (rounded to the nearest tick).

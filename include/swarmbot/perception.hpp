@@ -26,11 +26,12 @@ inline ColourPercept& percept_for(Percepts& p, Colour c) {
 // Adds an attached red LED's bearing to Percepts::attached_bearings. Blobs come nearest first,
 // so the list is too. A touching ring subtends about 29 deg each side as seen from here, so a
 // bearing within Parameters::same_ring_separation of a kept one is the same s-bot's.
-inline void note_attached(Percepts& p, float bearing, const Parameters& params) {
-    for (std::size_t k = 0; k < p.attached_count; ++k) {
-        if (std::fabs(wrap_angle(p.attached_bearings[k] - bearing)) < params.same_ring_separation) return;
+inline void note_attached(std::array<float, Percepts::attached_capacity>& bearings, std::size_t& count, float bearing,
+                          const Parameters& params) {
+    for (std::size_t k = 0; k < count; ++k) {
+        if (std::fabs(wrap_angle(bearings[k] - bearing)) < params.same_ring_separation) return;
     }
-    if (p.attached_count < Percepts::attached_capacity) p.attached_bearings[p.attached_count++] = bearing;
+    if (count < Percepts::attached_capacity) bearings[count++] = bearing;
 }
 }  // namespace detail
 
@@ -81,9 +82,11 @@ inline Percepts perceive(const SensorSnapshot& s, const Parameters& params) {
             p.held_ring_colour = b.colour;
             held_ring_distance = b.distance;
         }
+        if (b.colour == Colour::green && touching && !on_held_ring)
+            detail::note_attached(p.green_attached_bearings, p.green_attached_count, bearing, params);
         if (b.colour == Colour::red) {
             if (touching && !in_front) p.red_beside = true;
-            if (touching && !on_held_ring) detail::note_attached(p, bearing, params);
+            if (touching && !on_held_ring) detail::note_attached(p.attached_bearings, p.attached_count, bearing, params);
             if (s.gripper.connected && in_gripped_region && std::fabs(bearing) <= params.shared_ring_sector) {
                 ++shared_count;
                 shared_left = bearing > 0.0f;

@@ -64,6 +64,10 @@ struct Percepts {
     std::array<float, attached_capacity> attached_bearings{};
     std::size_t attached_count = 0;
     bool red_attached() const { return attached_count > 0; }
+    // The same for green LEDs: s-bots gripping this one that retreat (connected coordination's
+    // Anti Phototaxis), one bearing per ring.
+    std::array<float, attached_capacity> green_attached_bearings{};
+    std::size_t green_attached_count = 0;
     // A red LED within Parameters::attached_led_range beyond held_ring_sector of the gripper
     // axis: an assembled s-bot touching this one's side (Self Assemble, linear morphology).
     bool red_beside = false;

@@ -41,8 +41,11 @@ enum class Refinement : std::uint8_t {
     advance_confirmation,
     rotate_past_tolerance,
     lead_advance_delay,
+    signal_timeout,
+    lonely_seed,
+    blocked_approach,
 };
-inline constexpr std::size_t refinement_count = 26;
+inline constexpr std::size_t refinement_count = 29;
 
 // A set of refinements (a bit per Refinement).
 class Refinements {
@@ -155,6 +158,12 @@ inline constexpr std::array<RefinementInfo, refinement_count> refinement_table{{
      "the lead's Rotate turns the swarm-bot to within rotate_stop_tolerance of the hill, inside the 20 deg"},
     {Refinement::lead_advance_delay, "lead_advance_delay", "Responsive Phototaxis (lead)", for_coordination, "lead_advance_delay",
      "leaving Rotate the lead waits lead_advance_delay (and its start hold) before it drives"},
+    {Refinement::signal_timeout, "signal_timeout", "Anti Phototaxis (follower), Rotate", for_coordination, "signal_timeout",
+     "a follower in Anti Phototaxis or Rotate, or a lead in Rotate, still there after signal_timeout goes on to Responsive Phototaxis (an added edge for the follower's Anti Phototaxis)"},
+    {Refinement::lonely_seed, "lonely_seed", "Aggregate", for_self_assembly, "lonely_aggregate_time",
+     "an s-bot in Aggregate that has seen neither red nor green for lonely_aggregate_time becomes a seed (then, nobody gripping it, it drives to the light alone)"},
+    {Refinement::blocked_approach, "blocked_approach", "Aggregate", for_self_assembly, "blocked_approach_time",
+     "an s-bot in Aggregate that approaches red far with an obstacle in its way for blocked_approach_time goes on to Self Assemble"},
 }};
 
 constexpr const RefinementInfo& refinement_info(Refinement r) { return refinement_table[static_cast<std::size_t>(r)]; }
@@ -189,7 +198,7 @@ constexpr bool refinement_table_in_order() {
 }
 }  // namespace detail
 static_assert(detail::refinement_table_in_order(), "refinement_table must list the refinements in enum order");
-static_assert(static_cast<std::size_t>(Refinement::lead_advance_delay) + 1 == refinement_count);
+static_assert(static_cast<std::size_t>(Refinement::blocked_approach) + 1 == refinement_count);
 
 // Whether strategy configuration X runs refinement r with parameters of set `on`: X honours it
 // (X::refinements; empty for the study family, so the check folds away there) and it is on.

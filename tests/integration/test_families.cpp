@@ -103,6 +103,7 @@ Settings with_world(void (*change)(mock::WorldParams&)) {
 
 std::vector<Exercise> exercises() {
     const Scenario steep{30.0, 0.0, 3, 300.0, 0.0}, oblique{30.0, 60.0, 3, 300.0, 0.0}, ten{10.0, 0.0, 3, 300.0, 0.0};
+    const Scenario alone{0.0, 0.0, 1, 300.0, 0.0}, crowd{30.0, 40.0, 10, 300.0, 0.0};
     const Settings noisy = with_world([](mock::WorldParams& w) { w.faults.accelerometer_noise_deg = 5.0; });
     const Settings slow_jaws = with_world([](mock::WorldParams& w) { w.sbot.gripper_jaw_speed = 0.7; });
     const Settings misses = with_world([](mock::WorldParams& w) { w.faults.camera_miss_probability = 0.3; });
@@ -120,6 +121,8 @@ std::vector<Exercise> exercises() {
             case Refinement::lone_lead: e.scenario = steep; break;
             case Refinement::avoid_retreats: e.strategy = StrategyId::basic, e.settings = noisy; break;
             case Refinement::near_go_signal: e.settings = misses; break;
+            case Refinement::lonely_seed: e.strategy = StrategyId::preemptive, e.scenario = alone; break;
+            case Refinement::blocked_approach: e.scenario = crowd; break;
             default: break;
         }
         out.push_back(e);

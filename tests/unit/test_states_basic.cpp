@@ -203,7 +203,7 @@ TEST_CASE("Aggregate: green far -> approach green, nothing seen -> random walk")
     CHECK(h.in<Aggregate<B>>());
     h.percepts = light_ahead();
     float min_diff = 1, max_diff = -1;
-    for (int i = 0; i < 300; ++i) {
+    for (int i = 0; i < 299; ++i) {
         h.step();
         const float d = h.command.right_track_speed - h.command.left_track_speed;
         min_diff = std::min(min_diff, d);
@@ -213,6 +213,9 @@ TEST_CASE("Aggregate: green far -> approach green, nothing seen -> random walk")
     CHECK(min_diff < -0.01f);  // it turned both ways
     CHECK(max_diff > 0.01f);
     CHECK(h.in<Aggregate<B>>());
+    // lonely_seed: having seen neither red nor green for lonely_aggregate_time (300 ticks), it seeds.
+    h.step();
+    CHECK(h.in<AssemblySeed<B>>());
 }
 
 TEST_CASE("Aggregate: green close and no red -> Assembly Seed with probability 0.04 per tick") {
@@ -654,10 +657,18 @@ TEST_CASE("Connected Phototaxis alone (a seed nobody gripped): steers as a lone 
     }
     SECTION("an s-bot gripped it while it invited grips (linear): part of a swarm-bot") {
         h.memory.invitation.gripped_by_another = true;
+        h.percepts.neighbours_seen = true;  // the gripper's LEDs
         h.percepts.light_bearing = deg_to_rad(90.0f);
         h.step();
         CHECK(h.command.turret_rotation_speed > 0.0f);
         CHECK(h.command.left_track_speed == 0.0f);
+        // ... until its connected steering has stood unaligned with the same error for three
+        // confirmations after the first tick: turning its tracks turned only its turret.
+        h.step(3 * h.params.alone_confirm_ticks - 1);
+        CHECK(h.command.left_track_speed == 0.0f);
+        h.step();
+        CHECK(h.command.right_track_speed != 0.0f);  // turns on its tracks, as a lone s-bot
+        CHECK(h.command.left_track_speed == Approx(-h.command.right_track_speed));
     }
 }
 

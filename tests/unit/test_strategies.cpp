@@ -87,6 +87,7 @@ EdgeSet with_refinement_edges(EdgeSet e, bool coordination) {
         e.insert({"Wait", "Self Assemble", "branch_release"});
         e.insert({"Follower s-bot/Anti Phototaxis", "Follower s-bot/Connected Phototaxis", "follower_goes_on_blue"});
         e.insert({"Follower s-bot/Rotate", "Follower s-bot/Connected Phototaxis", "follower_goes_on_blue"});
+        e.insert({"Follower s-bot/Anti Phototaxis", "Follower s-bot/Responsive Phototaxis", "signal_timeout"});
     }
     return e;
 }

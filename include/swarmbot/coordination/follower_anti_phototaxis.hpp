@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include <cstdint>
+
 #include "swarmbot/behaviours.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/coordination/forward.hpp"
@@ -12,11 +14,21 @@ namespace swarmbot {
 
 // Anti Phototaxis (green LEDs), follower: retreat; -> Rotate on seeing red and green LEDs in front
 // (on the s-bot it grips). follower_goes_on_blue: blue near -> Connected Phototaxis.
+// signal_timeout: no Rotate signal within Parameters::signal_timeout (its chain has lost its
+// lead) -> Responsive Phototaxis.
 template <class X>
 struct FollowerAntiPhototaxis {
     static constexpr const char* name = "Anti Phototaxis";
     using transitions = hsm::concat_t<hsm::transitions<FollowerRotate<X>>,
-                                      refinement_edge<X, Refinement::follower_goes_on_blue, ConnectedPhototaxis<X, FollowerRole>>>;
+                                      refinement_edge<X, Refinement::follower_goes_on_blue, ConnectedPhototaxis<X, FollowerRole>>,
+                                      refinement_edge<X, Refinement::signal_timeout, FollowerResponsivePhototaxis<X>>>;
+
+    std::uint64_t entered_at = 0;
+
+    template <class Control>
+    void enter(ControlContext& c, Control&) {
+        entered_at = c.tick;
+    }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
@@ -32,6 +44,12 @@ struct FollowerAntiPhototaxis {
         if (p.red.gripped_seen && p.green.gripped_seen) {
             ctl.template transit<FollowerRotate<X>>();
             return;
+        }
+        if constexpr (X::refinements.has(Refinement::signal_timeout)) {
+            if (coordination::signal_timed_out<X>(c, entered_at)) {
+                ctl.template transit<FollowerResponsivePhototaxis<X>>();
+                return;
+            }
         }
         steer_connected<X>(c, p.light_bearing + pi, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);
     }

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include <cstdint>
+
 #include "swarmbot/behaviours.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/coordination/forward.hpp"
@@ -15,6 +17,7 @@ namespace swarmbot {
 // moving right; only red in front -> Responsive Phototaxis. Repeats what it sees.
 // advance_confirmation: "only red" must be read on Parameters::advance_confirm_ticks ticks
 // running, meanwhile it keeps moving as it did. follower_goes_on_blue: blue near -> Connected
+// Phototaxis. signal_timeout: still in Rotate after Parameters::signal_timeout -> Responsive
 // Phototaxis.
 template <class X>
 struct FollowerRotate {
@@ -25,11 +28,13 @@ struct FollowerRotate {
     coordination::RotateInstruction last = coordination::RotateInstruction::none;  // for tests and logs
     coordination::RotateInstruction moving = coordination::RotateInstruction::none;  // what it does
     int advance_ticks = 0;  // consecutive ticks reading "advance"
+    std::uint64_t entered_at = 0;
 
     template <class Control>
-    void enter(ControlContext&, Control&) {
+    void enter(ControlContext& c, Control&) {
         moving = coordination::RotateInstruction::none;
         advance_ticks = 0;
+        entered_at = c.tick;
     }
 
     template <class Control>
@@ -44,6 +49,10 @@ struct FollowerRotate {
             }
         }
         last = coordination::read_rotate_instruction(p);
+        if (coordination::signal_timed_out<X>(c, entered_at)) {
+            ctl.template transit<FollowerResponsivePhototaxis<X>>();
+            return;
+        }
         if (last == RotateInstruction::advance) {
             const int confirm = uses<X>(c, Refinement::advance_confirmation) ? prm.advance_confirm_ticks : 1;
             if (++advance_ticks >= confirm) {

@@ -15,13 +15,20 @@ namespace swarmbot {
 // remembered hill with the lead nearest the hill, by moving perpendicular to the axis; green
 // LEDs on the side it moves towards, red on the other. Then -> Responsive Phototaxis.
 // Refinements: rotate_past_tolerance (stop within rotate_stop_tolerance, not the 20 deg),
-// lead_advance_delay (hold the drive on leaving), lone_lead (no follower seen: nothing to rotate).
+// lead_advance_delay (hold the drive on leaving), lone_lead (no follower seen: nothing to rotate),
+// signal_timeout (still rotating after Parameters::signal_timeout: go on as if turned).
 template <class X>
 struct LeadRotate {
     static constexpr const char* name = "Rotate";
     using transitions = hsm::transitions<LeadResponsivePhototaxis<X>>;
 
     float last_error = 0.0f;  // for tests and logs
+    std::uint64_t entered_at = 0;
+
+    template <class Control>
+    void enter(ControlContext& c, Control&) {
+        entered_at = c.tick;
+    }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
@@ -33,7 +40,7 @@ struct LeadRotate {
         }
         last_error = coordination::lead_rotation_error(p, c.memory);
         const float stop = uses<X>(c, Refinement::rotate_past_tolerance) ? prm.rotate_stop_tolerance : prm.orientation_tolerance;
-        if (std::fabs(last_error) <= stop) {
+        if (std::fabs(last_error) <= stop || coordination::signal_timed_out<X>(c, entered_at)) {
             if (uses<X>(c, Refinement::lead_advance_delay)) {
                 const float hold = uses<X>(c, Refinement::connected_start_hold) ? prm.connected_start_hold : 0.0f;
                 c.memory.lead_drive_after = c.tick + static_cast<std::uint64_t>(ticks_of(hold + prm.lead_advance_delay, prm));

@@ -16,7 +16,8 @@ namespace swarmbot {
 // Refinements:
 // - linear_invitation: the invitation LEDs of behaviours::invite_grips; for its first
 //   Parameters::grip_signal_ticks an s-bot that grips shows red at its gripper, and it leaves
-//   Wait only once the s-bot it holds lights again (left Wait), so a chain sets off from its lead.
+//   Wait only once the s-bot it holds lights again (red, or blue when it already went on to
+//   Connected Phototaxis), so a chain sets off from its lead.
 // - branch_release: an s-bot that sees another gripper's signal on the ring it holds, on its
 //   left, or the held s-bot's release request, for two ticks running lets go and assembles again
 //   (Wait -> Self Assemble).
@@ -72,9 +73,9 @@ struct Wait {
         bool settled = true;
         if (linear) {
             // Stay long enough for the grip signals to be seen, and, gripping, until the s-bot
-            // held has left Wait (it shows red again: it went dark in Wait once gripped).
-            const bool held_moves_on = !p.gripper.connected || p.red.gripped_seen;
-            settled = !signal_grip && held_moves_on;
+            // held has left Wait (it shows red or blue again: it went dark in Wait once gripped).
+            const bool front_moved_on = p.gripper.connected && (p.red.gripped_seen || p.blue.gripped_seen);
+            settled = !signal_grip && (!p.gripper.connected || front_moved_on);
         }
         if (settled && !p.green.seen) X::leave_wait(c, ctl);
     }

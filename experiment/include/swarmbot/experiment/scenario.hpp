@@ -164,6 +164,17 @@ inline ArenaLayout arena_layout(const mock::WorldParams& defaults, double slope_
     return lay;
 }
 
+// The target zone of a group of `robots` s-bots: a disc around the light that holds a straight
+// line of all of them, gripped one behind another (centre pitch 2 radius + grip_gap) with the
+// first one's ring over the light, i.e. a radius of (robots - 1) pitch + radius; never smaller
+// than base.target_zone_radius (0.3 m by default: three s-bots, 0.298 m, keep it).
+inline double group_target_zone_radius(const mock::WorldParams& base, std::size_t robots) {
+    if (robots == 0) return base.target_zone_radius;
+    const double pitch = 2.0 * base.sbot.radius + base.sbot.grip_gap;
+    const double line = static_cast<double>(robots - 1) * pitch + base.sbot.radius;
+    return std::max(base.target_zone_radius, line);
+}
+
 // How a scenario's noise level and its explicit faults make the mock's faults. They are
 // independent sources of error: a blob is missed when either misses it (1 - (1 - a)(1 - b),
 // written a + b - ab so that b = 0 gives a exactly); Gaussian errors add their variances
@@ -182,6 +193,7 @@ inline mock::FaultParams combined_faults(double noise, const mock::FaultParams& 
 }
 
 // The mock world of a trial, from `base` (the mock's defaults unless a program set some): the
+// target zone fits the group (group_target_zone_radius), and the layout keeps it off the hill; the
 // world seed is the trial seed (each controller's seed is swarmbot::controller_seed(trial seed,
 // robot index)); the hill and the layout come from the scenario; the faults are the scenario's
 // noise combined with its explicit faults, or, if it has none, with base's.
@@ -191,6 +203,7 @@ inline mock::WorldParams world_params(const Scenario& sc, std::uint64_t seed, co
     w.seed = seed;
     w.hill.slope_deg = sc.hill_slope_deg;
     w.hill.angle_deg = sc.hill_angle_deg;
+    w.target_zone_radius = group_target_zone_radius(base, sc.robots);
     const ArenaLayout lay = arena_layout(w, sc.hill_slope_deg, sc.hill_angle_deg);
     w.hill.position = lay.hill_position;
     w.light.x = lay.light_x;

@@ -96,14 +96,16 @@ inline std::optional<std::string> parse_seed_flag(std::string_view value, std::u
 }
 
 // The scenario must make a valid mock world (e.g. the s-bots must fit in the start zone).
+// `robots_flag` is the flag that set the group size, named in the error.
 inline std::optional<std::string> check_scenario_world(const Scenario& sc, std::uint64_t seed,
-                                                       const mock::WorldParams& base = {}) {
+                                                       const mock::WorldParams& base = {},
+                                                       const char* robots_flag = "--robots") {
     const mock::WorldParams wp = world_params(sc, seed, base);
     const auto e = mock::validate(wp);
     if (!e) return std::nullopt;
     if (std::string_view(e->parameter) == "robots") {
         const std::size_t fit = mock::placement_slots(wp.start_zone.length, wp.start_zone.width, mock::placement_pitch(wp));
-        return "--robots: " + std::to_string(sc.robots) + " s-bots do not fit in the mock's start zone; expected an integer in [1, " +
+        return std::string(robots_flag) + ": " + std::to_string(sc.robots) + " s-bots do not fit in the mock's start zone; expected an integer in [1, " +
                std::to_string(fit) + "] (what the start zone holds)";
     }
     if (std::string_view(e->parameter) == "arena_length" && sc.hill_slope_deg > 0.0) {
