@@ -20,16 +20,16 @@ std::vector<FaultCell> fault_cells() {
     };
 }
 
-ex::Scenario steep_oblique() {
+ex::Scenario steep_oblique(std::size_t robots) {
     ex::Scenario sc;
     sc.hill_slope_deg = 30.0;
     sc.hill_angle_deg = 60.0;
-    sc.robots = 3;
+    sc.robots = robots;
     return sc;
 }
 
-ex::Scenario cell_scenario(const FaultCell& cell) {
-    ex::Scenario sc = steep_oblique();
+ex::Scenario cell_scenario(const FaultCell& cell, std::size_t robots) {
+    ex::Scenario sc = steep_oblique(robots);
     sc.faults = cell.faults;
     return sc;
 }

@@ -29,10 +29,11 @@ struct FaultCell {
 std::vector<FaultCell> fault_cells();
 
 // The scenario every cell runs: 30 deg hill, angle 60, 3 s-bots, default time limit, noise 0.
-ex::Scenario steep_oblique();
+// The 30 deg hill met at 60 deg, `robots` s-bots (3 by default, --robots).
+ex::Scenario steep_oblique(std::size_t robots = 3);
 
-// steep_oblique() carrying `cell`'s faults.
-ex::Scenario cell_scenario(const FaultCell& cell);
+// steep_oblique(robots) carrying `cell`'s faults.
+ex::Scenario cell_scenario(const FaultCell& cell, std::size_t robots = 3);
 
 // The goal: this strategy reaches at least this success rate in the goal cell.
 inline constexpr ex::StrategyId goal_strategy = ex::StrategyId::coordination;

@@ -26,6 +26,7 @@ struct Accepts {
 };
 constexpr Accepts accepted[] = {
     {"--trials", "an integer in [1, 100000]"},
+    {"--robots", "an integer in [1, 15] (what the start zone holds)"},
     {"--seed", "an integer in [0, 18446744073709551615]"},
     {"--jobs", "an integer in [1, 1024]"},
     {"--strategy", "basic, coordination or all (both)"},
@@ -89,7 +90,7 @@ std::size_t default_jobs() {
 }
 
 const char* footer() {
-    return "Sweep (default): the steep oblique scenario (30 deg hill met at 60 deg, 3 s-bots) for basic and\n"
+    return "Sweep (default): the steep oblique scenario (30 deg hill met at 60 deg, 3 s-bots or --robots) for basic and\n"
            "coordination under each fault cell: none; camera misses 10 / 30 %; accelerometer noise 2 / 5 deg;\n"
            "proximity noise 5 / 10 %; gripper failures 20 %; camera 10 % + accelerometer 2 deg (the goal:\n"
            "coordination >= 80 %); camera 30 % + accelerometer 5 deg; one s-bot that never moves. Trial i of\n"
@@ -112,7 +113,7 @@ const char* footer() {
 }
 
 struct Values {
-    std::string trials, seed, jobs, strategy, json, soak;
+    std::string trials, robots, seed, jobs, strategy, json, soak;
     bool yes = false;
 };
 
@@ -138,6 +139,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
         return app.add_option(flag, target, std::string(help) + " (" + accepts(flag) + ")")->type_name(type);
     };
     CLI::Option* o_trials = text("--trials", v.trials, "N", "trials per strategy and cell; default 200");
+    CLI::Option* o_robots = text("--robots", v.robots, "N", "s-bots per trial; default 3");
     CLI::Option* o_seed = text("--seed", v.seed, "S", "base seed: trial i uses S + i; default 1");
     CLI::Option* o_jobs = text("--jobs", v.jobs, "N", "trials run in parallel; default the number of cores");
     CLI::Option* o_strategy = text("--strategy", v.strategy, "NAME", "strategies to sweep; default all");
@@ -165,6 +167,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
     if (o_soak->count() > 0) {
         if (o_trials->count() > 0) return fail("--trials", "not accepted with --soak (--soak N gives the number of trials)");
         if (o_strategy->count() > 0) return fail("--strategy", "not accepted with --soak (it draws the strategy)");
+        if (o_robots->count() > 0) return fail("--robots", "not accepted with --soak (it draws the group size)");
         const auto n = ex::parse_flag_integer(v.soak, max_soak_trials);
         if (!n || *n < 1) return bad_value("--soak", v.soak);
         c.mode = Mode::soak;
@@ -174,6 +177,12 @@ CliResult parse_cli(const std::vector<std::string>& args) {
         const auto n = ex::parse_flag_integer(v.trials, max_trials);
         if (!n || *n < 1) return bad_value("--trials", v.trials);
         c.sweep.trials_per_cell = static_cast<std::size_t>(*n);
+    }
+    if (o_robots->count() > 0) {
+        const auto n = ex::parse_flag_integer(v.robots, ex::max_robots);
+        if (!n || *n < 1) return bad_value("--robots", v.robots);
+        c.sweep.robots = static_cast<std::size_t>(*n);
+        if (auto e = ex::check_scenario_world(steep_oblique(c.sweep.robots), 1)) return CliResult{std::nullopt, *e};
     }
     if (o_seed->count() > 0) {
         std::uint64_t seed = 0;

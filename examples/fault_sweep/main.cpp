@@ -92,10 +92,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 int sweep(const Cli& cli) {
     const std::vector<FaultCell> cells = fault_cells();
-    std::vector<ex::Scenario> scenarios;
-    for (const FaultCell& c : cells) scenarios.push_back(cell_scenario(c));
+    const std::vector<ex::Scenario> scenarios = scenarios_of(cells, cli.sweep.robots);
     const std::size_t count = sweep_trial_count(cli.sweep, cells);
-    const ex::Scenario sc = steep_oblique();
+    const ex::Scenario sc = steep_oblique(cli.sweep.robots);
     const swarmbot::programs::RunSize size{count, static_cast<double>(count) * static_cast<double>(sc.robots) * sc.time_limit_s, 0.0};
     JsonOutput out;
     if (const int status = prepare(cli, size, out, sweep_head(cli.sweep, cells))) return status;

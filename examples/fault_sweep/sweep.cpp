@@ -6,16 +6,14 @@
 
 namespace swarmbot::fault_sweep {
 
-namespace {
-std::vector<ex::Scenario> scenarios_of(const std::vector<FaultCell>& cells) {
+std::vector<ex::Scenario> scenarios_of(const std::vector<FaultCell>& cells, std::size_t robots) {
     std::vector<ex::Scenario> scenarios;
-    for (const FaultCell& c : cells) scenarios.push_back(cell_scenario(c));
+    for (const FaultCell& c : cells) scenarios.push_back(cell_scenario(c, robots));
     return scenarios;
 }
-}  // namespace
 
 std::vector<ex::TrialSpec> sweep_trials(const SweepConfig& cfg, const std::vector<FaultCell>& cells) {
-    return ex::build_trials(cfg.strategies, scenarios_of(cells), cfg.trials_per_cell, cfg.seed);
+    return ex::build_trials(cfg.strategies, scenarios_of(cells, cfg.robots), cfg.trials_per_cell, cfg.seed);
 }
 
 std::size_t sweep_trial_count(const SweepConfig& cfg, const std::vector<FaultCell>& cells) {
@@ -51,7 +49,7 @@ std::vector<CellRow> SweepTally::rows() const {
         const std::vector<ex::CellSummary> s = rows_[k].summary.cells();
         if (s.empty()) {  // a run stopped before this row's first trial
             row.summary.strategy = row.strategy;
-            row.summary.scenario = cell_scenario(cell);
+            row.summary.scenario = cell_scenario(cell, cfg_.robots);
         } else {
             row.summary = s.front();
         }

@@ -26,7 +26,11 @@ struct SweepConfig {
     std::vector<ex::StrategyId> strategies{ex::StrategyId::basic, ex::StrategyId::coordination};
     std::size_t trials_per_cell = default_trials_per_cell;
     std::uint64_t seed = 1;
+    std::size_t robots = 3;  // s-bots per trial (--robots)
 };
+
+// The cells' scenarios for `robots` s-bots, in order.
+std::vector<ex::Scenario> scenarios_of(const std::vector<FaultCell>& cells, std::size_t robots);
 
 // In the order strategy, cell, trial index: the list, its length, and its i-th trial computed
 // without it (`scenarios` being the cells' cell_scenario()).

@@ -8,8 +8,10 @@
 #include <thread>
 #include <vector>
 
+#include "cells.hpp"
 #include "cli.hpp"
 #include "process.hpp"
+#include "sweep.hpp"
 #include "usage_error.hpp"
 
 using namespace swarmbot::fault_sweep;
@@ -46,6 +48,12 @@ TEST_CASE("fault_sweep cli: flags set the sweep and the soak") {
     CHECK(c.sweep.strategies == std::vector<ex::StrategyId>{ex::StrategyId::coordination});
     CHECK(parse_ok({"--strategy", "basic"}).sweep.strategies == std::vector<ex::StrategyId>{ex::StrategyId::basic});
     CHECK(parse_ok({"--strategy", "all"}).sweep.strategies.size() == 2);
+    CHECK(parse_ok({}).sweep.robots == 3);
+    for (std::size_t n : {1u, 4u, 10u, 15u}) {
+        const Cli r = parse_ok({"--robots", std::to_string(n)});
+        CHECK(r.sweep.robots == n);
+        for (const ex::TrialSpec& t : sweep_trials(r.sweep, fault_cells())) CHECK(t.scenario.robots == n);
+    }
     const Cli s = parse_ok({"--soak", "10000", "--seed", "5", "--jobs=2"});
     CHECK(s.mode == Mode::soak);
     CHECK(s.soak.trials == 10000);
@@ -70,6 +78,10 @@ TEST_CASE("fault_sweep cli: each bad argument exits 2 with one line naming it, a
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
         {{"--trials"}, "--trials"},
         {{"--trials", "0"}, "--trials"},
+        {{"--robots", "0"}, "--robots"},
+        {{"--robots", "16"}, "--robots"},  // more than the start zone holds
+        {{"--robots", "x"}, "--robots"},
+        {{"--soak", "5", "--robots", "4"}, "--robots"},
         {{"--trials", "x"}, "--trials"},
         {{"--trials", "100001"}, "--trials"},
         {{"--trials", "1e3"}, "--trials"},

@@ -65,6 +65,21 @@ TEST_CASE("a scenario flag runs that one scenario for the chosen strategy") {
     for (std::size_t i = 0; i < specs.size(); ++i) CHECK(specs[i].seed == 100 + i);
 }
 
+TEST_CASE("--robots-sweep runs the scenarios once per group size, size by size") {
+    const Cli all = parse_ok({"--robots-sweep", "3,4,5,6,8,10"});
+    REQUIRE(all.config.scenarios.size() == 6 * 4);  // the default matrix per size
+    for (std::size_t i = 0; i < all.config.scenarios.size(); ++i) {
+        const std::size_t sizes[] = {3, 4, 5, 6, 8, 10};
+        CHECK(all.config.scenarios[i].robots == sizes[i / 4]);
+        CHECK(all.config.scenarios[i].hill_slope_deg == ex::default_scenarios[i % 4].hill_slope_deg);
+    }
+    const Cli one = parse_ok({"--robots-sweep", "10,4", "--hill-slope", "30", "--hill-angle", "40"});
+    REQUIRE(one.config.scenarios.size() == 2);
+    CHECK(one.config.scenarios[0].robots == 10);
+    CHECK(one.config.scenarios[1].robots == 4);
+    CHECK(one.config.scenarios[1].hill_angle_deg == 40.0);
+}
+
 TEST_CASE("a strategy flag alone keeps the default scenarios and all means all four") {
     CHECK(parse_ok({"--strategy", "basic"}).config.scenarios.size() == 4);
     CHECK(parse_ok({"--strategy", "basic"}).config.strategies.size() == 1);
@@ -109,7 +124,7 @@ TEST_CASE("print-fsm and merge parse to their modes") {
 TEST_CASE("help documents every flag with its range and the default time limit") {
     const hc_test::Run r = hc_test::run(exe, {"--help"});
     CHECK(r.status == 0);
-    for (const char* flag : {"--strategy", "--hill-slope", "--hill-angle", "--robots", "--trials", "--seed",
+    for (const char* flag : {"--strategy", "--hill-slope", "--hill-angle", "--robots", "--robots-sweep", "--trials", "--seed",
                              "--time-limit", "--jobs", "--shard", "--json", "--csv", "--svg", "--replay", "--noise",
                              "--print-fsm", "--format", "merge", "[0, 60)", "[1, 1000]", "600 s"})
         CHECK(r.out.find(flag) != std::string::npos);
@@ -183,6 +198,13 @@ TEST_CASE("every bad input exits 2 with one line naming the flag and what it acc
         {{"--robots", "1001"}, "--robots"},
         {{"--robots", "2.5"}, "--robots"},
         {{"--robots", "500"}, "--robots"},  // in range, but more than the mock's start zone holds
+        {{"--robots-sweep", "3,16"}, "--robots-sweep"},  // 16: more than the start zone holds
+        {{"--robots-sweep", "3,x"}, "--robots-sweep"},
+        {{"--robots-sweep", "3,,4"}, "--robots-sweep"},
+        {{"--robots-sweep", "3,3"}, "--robots-sweep"},
+        {{"--robots-sweep", "0"}, "--robots-sweep"},
+        {{"--robots-sweep", ""}, "--robots-sweep"},
+        {{"--robots-sweep", "4", "--robots", "5"}, "--robots-sweep"},
         // In range, but so gentle a hill needs an arena beyond the mock's 1000 m (found by the soak).
         {{"--hill-slope", "0.0024", "--hill-angle", "70.6"}, "--hill-slope"},
         {{"--seed", "-1"}, "--seed"},
