@@ -111,7 +111,7 @@ inline constexpr std::array<RefinementInfo, refinement_count> refinement_table{{
      for_coordination, "danger_noise_multiple, danger_hold_margin, noise_estimate_rate",
      "a lone s-bot's danger of toppling reads the mean of enough readings to stand clear of the estimated accelerometer noise, and it holds still while that is uncertain"},
     {Refinement::competing_seed_window, "competing_seed_window", "Assembly Seed", for_self_assembly, "competing_seed_window",
-     "Assembly Seed goes back to Aggregate only for red seen within competing_seed_window of entry (the seed: within 3 s)"},
+     "Assembly Seed goes back to Aggregate only for red seen within competing_seed_window of entry, or within 3 s red of another swarm-bot while nobody grips it (the seed: any red within 3 s)"},
     {Refinement::lone_seed_rejoins, "lone_seed_rejoins", "Wait", for_self_assembly, "alone_confirm_ticks",
      "a seed nobody gripped that sees red leaves Wait for Aggregate (an added edge)"},
     {Refinement::grasp_lapse, "grasp_lapse", "Self Assemble", for_self_assembly, "grasp_lapse_ticks",

@@ -11,7 +11,9 @@ namespace swarmbot {
 // 3 s of entry -> Aggregate (so two nearby seeds both revert); otherwise, after the timeout,
 // -> Wait, remembering that this s-bot seeded (the lead of connected coordination).
 // competing_seed_window: only red seen within Parameters::competing_seed_window of entry counts
-// (later red is an s-bot that assembled to this seed); the timeout stays 3 s.
+// (later red is an s-bot that assembled to this seed), and, within the 3 s, red that does not
+// touch this s-bot while nobody has gripped it (another swarm-bot: join it instead); the timeout
+// stays 3 s.
 // linear_invitation: the seed invites all round until an s-bot grips it, then goes dark.
 template <class X>
 struct AssemblySeed {
@@ -35,12 +37,20 @@ struct AssemblySeed {
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
         const float elapsed = c.seconds_since(entered_at);
-        const float window = uses<X>(c, Refinement::competing_seed_window) ? prm.competing_seed_window : prm.seed_timeout;
-        if (c.percepts.red.seen && elapsed < window) ctl.template transit<Aggregate<X>>();
+        if (c.percepts.red.seen && competing_red(c, elapsed)) ctl.template transit<Aggregate<X>>();
         if (!ctl.transition_requested() && elapsed >= prm.seed_timeout) {
             c.memory.seeded = true;
             ctl.template transit<Wait<X>>();
         }
+    }
+
+private:
+    // Whether red seen `elapsed` seconds after entry is a competing seed's (or swarm-bot's).
+    static bool competing_red(const ControlContext& c, float elapsed) {
+        const Parameters& prm = c.params;
+        if (!uses<X>(c, Refinement::competing_seed_window)) return elapsed < prm.seed_timeout;
+        const bool elsewhere = !c.percepts.red_attached() && !c.memory.invitation.gripped_by_another;
+        return elapsed < prm.competing_seed_window || (elsewhere && elapsed < prm.seed_timeout);
     }
 };
 
