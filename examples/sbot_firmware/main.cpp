@@ -21,6 +21,7 @@
 #include "swarmbot/controller.hpp"
 #include "swarmbot/hal/socketcan/control_loop.hpp"
 #include "swarmbot/hal/socketcan/socketcan_hal.hpp"
+#include "swarmbot/hal/socketcan/state_report.hpp"
 #include "swarmbot/strategies.hpp"
 
 namespace {
@@ -84,6 +85,23 @@ struct Pause {
     }
 };
 
+// Reports each change of the active state once, with the HostTick of the first HOST_STATUS that
+// carries it (what a bus log shows as ActiveState from that frame on).
+template <class Controller>
+struct StateLog {
+    swarmbot::hsm::StateId last = swarmbot::hsm::no_state;
+
+    void after_tick(const Controller& c, const swarmbot::socketcan::SocketCanHAL& hal, bool lockstep) {
+        const swarmbot::hsm::StateId now = c.machine().active();
+        if (now == last) return;
+        last = now;
+        char path[96];
+        c.machine().active_path(path, sizeof path);
+        const unsigned sent = lockstep ? hal.answered_tick() : static_cast<std::uint16_t>(hal.host_tick() - 1u);
+        std::fprintf(stderr, "sbot_firmware: tick %llu: state %s (HostTick %u)\n", static_cast<unsigned long long>(c.ticks()), path, sent);
+    }
+};
+
 template <class Strategy>
 int run(const Options& o) {
     using namespace swarmbot;
@@ -92,7 +110,11 @@ int run(const Options& o) {
     cfg.lockstep_timeout_ms = o.lockstep_timeout_ms;
     cfg.key = o.key ? &*o.key : nullptr;
     socketcan::SocketCanHAL hal(o.can.c_str(), cfg);
-    Controller<Strategy, socketcan::SocketCanHAL> controller(hal, controller_seed(o.seed, o.robot));
+    using Ctl = Controller<Strategy, socketcan::SocketCanHAL>;
+    Ctl controller(hal, controller_seed(o.seed, o.robot));
+    const socketcan::ControllerReport<Ctl> report(controller);  // HOST_STATUS: active state and strategy
+    hal.set_report_source(report.source());
+    StateLog<Ctl> state_log;
     const HalStatus started = controller.start();
     if (started.is_fault()) {
         std::fprintf(stderr, "sbot_firmware: cannot start on %s: %s (%s)\n", o.can.c_str(), hal_error_name(started.error),
@@ -121,6 +143,7 @@ int run(const Options& o) {
         }
         pause.on_tick(controller.ticks());
         const HalStatus s = controller.tick();
+        state_log.after_tick(controller, hal, o.lockstep);
         // Report changes only: no output in the steady state of the loop.
         if (s.error != last.error || s.health != last.health || controller.safe_stopped() != last_safe) {
             if (s.ok() && !controller.safe_stopped())

@@ -101,7 +101,8 @@ int print_frames(std::uint64_t seed, int ticks) {
     bool first = true;
     for (int t = 0; t < ticks; ++t) {
         const ActuatorCommands c = test_data::random_commands(rng);
-        for (const Frame& f : encode_commands(c, static_cast<std::uint16_t>(t), HostState::active)) print_frame(o, f, first);
+        const HostReport report{static_cast<std::uint8_t>(rng.below(32)), static_cast<std::uint8_t>(rng.below(4))};
+        for (const Frame& f : encode_commands(c, static_cast<std::uint16_t>(t), HostState::active, 0, nullptr, report)) print_frame(o, f, first);
         const SensorSnapshot s = test_data::random_snapshot(rng);
         BoardStatuses st{};
         for (auto& b : st) b = BoardStatus{static_cast<std::uint8_t>(rng.below(64)), static_cast<BoardState>(rng.below(4))};

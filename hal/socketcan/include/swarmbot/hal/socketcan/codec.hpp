@@ -139,17 +139,28 @@ inline constexpr std::size_t host_flag_count = 6;
 
 using CommandFrames = std::array<Frame, command_frame_count>;
 
+// What HOST_STATUS says the controller does: its active state (a value of active_state_values)
+// and its strategy (a value of strategy_values); state_report.hpp derives them from a Controller.
+struct HostReport {
+    std::uint8_t active_state = active_state_none;
+    std::uint8_t strategy = 0;
+    friend constexpr bool operator==(const HostReport&, const HostReport&) = default;
+};
+
 namespace detail {
 constexpr std::size_t host_status_flag_signal = 2;  // SeenForeignHost, then the other Seen* flags
+inline constexpr std::size_t host_active_state_signal = signal_index(spec(Msg::host_status), "ActiveState");
+inline constexpr std::size_t host_strategy_signal = signal_index(spec(Msg::host_status), "Strategy");
+static_assert(host_active_state_signal != no_signal && host_strategy_signal != no_signal);
 inline std::uint32_t host_mac(const MacKey& key, std::uint16_t tick, const CommandFrames& f) {
     const std::array<const Frame*, command_frame_count> p{&f[0], &f[1], &f[2], &f[3], &f[4]};
     return tick_mac(key, MacDomain::host, tick, p);
 }
 }  // namespace detail
 
-// The frames of one tick's commands, HOST_STATUS last, sealed; authenticated with `key`.
+// The frames of one tick's commands, HOST_STATUS last (with `report`), sealed; authenticated with `key`.
 inline CommandFrames encode_commands(const ActuatorCommands& c, std::uint16_t host_tick, HostState state, std::uint8_t flags = 0,
-                                     const MacKey* key = nullptr) {
+                                     const MacKey* key = nullptr, HostReport report = {}) {
     CommandFrames out{};
     Frame& t = out[0] = empty_frame(Msg::traction_cmd);
     set_physical(t, sig(Msg::traction_cmd, 0), c.left_track_speed);
@@ -165,6 +176,8 @@ inline CommandFrames encode_commands(const ActuatorCommands& c, std::uint16_t ho
     set_raw(h, sig(Msg::host_status, 0), host_tick);
     set_raw(h, sig(Msg::host_status, 1), static_cast<std::int64_t>(state));
     for (std::size_t b = 0; b < host_flag_count; ++b) set_raw(h, sig(Msg::host_status, detail::host_status_flag_signal + b), (flags >> b) & 1u);
+    set_raw(h, sig(Msg::host_status, detail::host_active_state_signal), report.active_state);
+    set_raw(h, sig(Msg::host_status, detail::host_strategy_signal), report.strategy);
     if (key != nullptr) set_raw(h, *mac_signal(spec(Msg::host_status)), detail::host_mac(*key, host_tick, out));
     seal(h, spec(Msg::host_status), host_tick);
     return out;
@@ -175,6 +188,7 @@ struct HostMessage {
     std::uint16_t tick = 0;
     HostState state = HostState::inactive;
     std::uint8_t flags = 0;            // HostFlag bits
+    HostReport report{};               // the controller's active state and strategy
     bool complete = false;             // the tick's four command frames arrived (and, with a key, verified)
     ActuatorCommands commands = ActuatorCommands::safe();  // when complete
     CommandFrames frames{};            // what arrived, HOST_STATUS last (for comparing duplicates)
@@ -254,6 +268,8 @@ private:
         msg.state = static_cast<HostState>(get_raw(f, sig(m, 1)));
         for (std::size_t b = 0; b < host_flag_count; ++b)
             msg.flags = static_cast<std::uint8_t>(msg.flags | (get_raw(f, sig(m, detail::host_status_flag_signal + b)) << b));
+        msg.report.active_state = static_cast<std::uint8_t>(get_raw(f, sig(m, detail::host_active_state_signal)));
+        msg.report.strategy = static_cast<std::uint8_t>(get_raw(f, sig(m, detail::host_strategy_signal)));
         msg.complete = staged_mask_ == 0x0F && staged_counter_ == (msg.tick & 0x0F);
         for (std::size_t i = 0; i < 4; ++i) msg.frames[i] = staged_[i];
         msg.frames[4] = f;

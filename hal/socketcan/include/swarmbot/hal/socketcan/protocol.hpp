@@ -53,11 +53,52 @@ struct ValueName {
     std::string_view name;
 };
 
+// The name of `value` in a value table, or "" when it has none.
+constexpr std::string_view value_name(std::span<const ValueName> table, std::int64_t value) {
+    for (const ValueName& v : table)
+        if (v.value == value) return v.name;
+    return {};
+}
+// The value called `name` in a value table, or -1 when it has none.
+constexpr std::int32_t value_of(std::span<const ValueName> table, std::string_view name) {
+    for (const ValueName& v : table)
+        if (v.name == name) return v.value;
+    return -1;
+}
+
 inline constexpr std::array<ValueName, 4> colour_values{{{0, "off"}, {1, "red"}, {2, "green"}, {3, "blue"}}};
 inline constexpr std::array<ValueName, 3> gripper_command_values{{{0, "hold"}, {1, "open"}, {2, "close"}}};
 inline constexpr std::array<ValueName, 5> host_state_values{{{0, "inactive"}, {1, "active"}, {2, "safe_stop"}, {3, "waiting"}, {4, "stalled"}}};
 inline constexpr std::array<ValueName, 4> board_state_values{{{0, "booting"}, {1, "operational"}, {2, "safe_state"}, {3, "fault"}}};
 inline constexpr std::array<ValueName, 2> flag_values{{{0, "clear"}, {1, "set"}}};
+// HOST_STATUS ActiveState: the controller's active state by its full path (hsm::Machine::
+// state_path), one value per leaf of the strategies' machines (tests/socketcan checks that every
+// leaf of every strategy is listed); the same value means the same state in every strategy.
+inline constexpr std::uint8_t active_state_none = 0;    // no state reported (not started, or no source)
+inline constexpr std::uint8_t active_state_other = 31;  // a state not in this table (a user's strategy)
+inline constexpr std::array<ValueName, 19> active_state_values{{
+    {0, "none"},
+    {1, "Independent Phototaxis"},
+    {2, "Avoid Obstacle"},
+    {3, "Anti Phototaxis"},
+    {4, "Aggregate"},
+    {5, "Assembly Seed"},
+    {6, "Self Assemble"},
+    {7, "Wait"},
+    {8, "Connected Phototaxis"},
+    {9, "Lead s-bot / Responsive Phototaxis"},
+    {10, "Lead s-bot / Anti Phototaxis"},
+    {11, "Lead s-bot / Rotate"},
+    {12, "Lead s-bot / Connected Phototaxis"},
+    {13, "Follower s-bot / Responsive Phototaxis"},
+    {14, "Follower s-bot / Anti Phototaxis"},
+    {15, "Follower s-bot / Rotate"},
+    {16, "Follower s-bot / Connected Phototaxis"},
+    {17, "Safe Stop"},
+    {31, "other"},
+}};
+// HOST_STATUS Strategy: the strategy the controller runs (its Strategy::name).
+inline constexpr std::array<ValueName, 4> strategy_values{{{0, "independent"}, {1, "basic"}, {2, "preemptive"}, {3, "coordination"}}};
 
 // ---- signals and messages ---------------------------------------------------------------------
 struct SignalSpec {
@@ -148,7 +189,7 @@ inline constexpr std::array<SignalSpec, 10> led_cmd_signals{{
     {"Led7", 14, 2, false, 1.0, 0.0, 0.0, 3.0, "", "Colour of LED group 7 (315 deg)", colour_values},
     counter_at(16), crc_at(24),
 }};
-inline constexpr std::array<SignalSpec, 10> host_status_signals{{
+inline constexpr std::array<SignalSpec, 12> host_status_signals{{
     {"HostTick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Host tick: in lockstep the board tick whose data the commands answer (while waiting: the last one answered), else the host's own tick counter"},
     {"HostState", 16, 3, false, 1.0, 0.0, 0.0, 4.0, "", "Host state; waiting and stalled: no whole board tick since HostTick, the controller paused (stalled: for the stale limit, the safe state commanded)", host_state_values},
     {"SeenForeignHost", 24, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The host received frames of its own robot's host messages: another sender (sticky)", flag_values},
@@ -157,6 +198,8 @@ inline constexpr std::array<SignalSpec, 10> host_status_signals{{
     {"SeenRxOverflow", 27, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The host's socket dropped received frames (receive queue overflow, sticky)", flag_values},
     {"SeenForgedFrames", 28, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Board ticks failing their authentication code were received (sticky)", flag_values},
     {"SeenBoardRestart", 29, 1, false, 1.0, 0.0, 0.0, 1.0, "", "A board restarted (status in state booting) after its first tick (sticky)", flag_values},
+    {"ActiveState", 19, 5, false, 1.0, 0.0, 0.0, 31.0, "", "The controller's active state when this frame was sent, by its full path; none before the controller started", active_state_values},
+    {"Strategy", 30, 2, false, 1.0, 0.0, 0.0, 3.0, "", "The strategy the controller runs (meaningless while ActiveState is none)", strategy_values},
     crc_at(32), mac_at(40),
 }};
 

@@ -54,6 +54,13 @@ struct SocketCanConfig {
     const MacKey* key = nullptr;
 };
 
+// Where HOST_STATUS's ActiveState and Strategy come from (state_report.hpp makes one for a
+// Controller): read(context) is called once per HOST_STATUS sent. None: ActiveState none.
+struct HostReportSource {
+    HostReport (*read)(const void* context) = nullptr;
+    const void* context = nullptr;
+};
+
 // The s-bot's boards over one SocketCAN interface, as an SBotHAL (see the file comment).
 class SocketCanHAL {
 public:
@@ -149,6 +156,9 @@ public:
         if (state_ != Lifecycle::active) return HalStatus::failed(HalError::not_active);
         return send_commands(ActuatorCommands::safe(), HostState::inactive);
     }
+
+    // What HOST_STATUS reports as the controller's state and strategy, from now on.
+    void set_report_source(HostReportSource source) { report_source_ = source; }
 
     // ---- diagnostics ----
     const MalformedCounts& malformed() const { return assembler_.malformed(); }  // malformed frames, per kind
@@ -261,7 +271,8 @@ private:
             if (interface_down_) return HalStatus::failed(HalError::interface_down);
         }
         const std::uint16_t tick = cfg_.lockstep ? board_tick_ : host_tick_;
-        const CommandFrames frames = encode_commands(c, tick, state, seen_flags(), cfg_.key);
+        const HostReport report = report_source_.read != nullptr ? report_source_.read(report_source_.context) : HostReport{};
+        const CommandFrames frames = encode_commands(c, tick, state, seen_flags(), cfg_.key, report);
         if (state == HostState::active || state == HostState::safe_stop) {
             ++host_tick_;
             last_answer_ = frames;
@@ -297,6 +308,7 @@ private:
     std::uint32_t answers_resent_ = 0;
     std::uint32_t dropped_before_reopen_ = 0;
     std::uint32_t dropped_at_run_start_ = 0;
+    HostReportSource report_source_{};
 };
 
 static_assert(swarmbot::SBotHAL<SocketCanHAL>);
