@@ -30,7 +30,7 @@ endif()
 install(DIRECTORY cmake/toolchains/ DESTINATION ${SWARMBOT_TOOLCHAIN_INSTALL_DIR})
 
 # The user-facing programs (those that are built: the examples may be off, or a backend).
-foreach(program IN ITEMS hill_crossing fault_sweep evolve_self_assembly sbot_firmware sbot_board_emulator
+foreach(program IN ITEMS hill_crossing fault_sweep evolve_self_assembly sbot_firmware sbot_monitor sbot_board_emulator
                          bench_controller)
   if(TARGET ${program})
     install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -32,7 +32,7 @@ find_program(SWARMBOT_ARM_NONE_EABI_CXX arm-none-eabi-g++)
 if(SWARMBOT_INSTALL)
   # Programs that this build makes, hence installs.
   set(programs "")
-  foreach(program IN ITEMS hill_crossing fault_sweep evolve_self_assembly sbot_firmware sbot_board_emulator bench_controller)
+  foreach(program IN ITEMS hill_crossing fault_sweep evolve_self_assembly sbot_firmware sbot_monitor sbot_board_emulator bench_controller)
     if(TARGET ${program})
       list(APPEND programs ${program})
     endif()

@@ -45,3 +45,10 @@ if(TARGET sbot_firmware)
   add_test(NAME sbot_firmware_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_cli.sh $<TARGET_FILE:sbot_firmware>)
   set_tests_properties(sbot_firmware_cli PROPERTIES LABELS unit)
 endif()
+# sbot_monitor: its table from the codec's frames (no CAN), and its command line (a missing
+# interface exits 2 naming --can; checked with if_nametoindex, so no CAN is needed either).
+if(TARGET sbot_monitor)
+  swarmbot_catch_test(test_sbot_monitor LABEL unit SOURCES test_monitor_table.cpp LIBS sbot_monitor_table)
+  add_test(NAME sbot_monitor_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/monitor_cli.sh $<TARGET_FILE:sbot_monitor>)
+  set_tests_properties(sbot_monitor_cli PROPERTIES LABELS unit)
+endif()

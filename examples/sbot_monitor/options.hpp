@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// sbot_monitor's command line, checked before any socket is opened: a bad value, or an interface
+// that does not exist, exits 2 with one line naming the argument.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sbot_monitor {
+
+struct Options {
+    std::vector<std::string> interfaces;  // robot k's bus is the k-th
+    double duration_s = 0.0;              // 0: until SIGINT/SIGTERM
+};
+
+struct ParseResult {
+    std::optional<Options> options;  // on success
+    std::string help;                // --help: print it, exit 0
+    std::string error;               // otherwise: print it, exit 2
+};
+
+ParseResult parse_options(int argc, char** argv);
+
+}  // namespace sbot_monitor
