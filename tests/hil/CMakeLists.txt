@@ -31,17 +31,20 @@ set_tests_properties(hil_socketcan PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIM
 # and connected coordination (with authentication), each with the first seed of 1..20 whose
 # in-process trial ends (success preferred, else topple) within 600 ticks; each over CAN must give
 # the in-process record, valid.
-if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
+# HIL 5 (the same boot): HOST_STATUS's ActiveState and Strategy decoded by canmatrix against what
+# each firmware logged, and sbot_monitor's table during a run and after the emulator is killed.
+if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing AND TARGET sbot_monitor)
   find_package(nlohmann_json 3 REQUIRED)
-  add_executable(hil_emulator hil_emulator.cpp)
+  add_executable(hil_emulator hil_emulator.cpp hil_monitor.cpp)
   target_link_libraries(hil_emulator PRIVATE swarmbot_catch_main swarmbot::hal_socketcan nlohmann_json::nlohmann_json)
   swarmbot_warnings(hil_emulator)
   set_target_properties(hil_emulator PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
-  add_dependencies(hil_emulator sbot_firmware sbot_board_emulator hill_crossing)
+  add_dependencies(hil_emulator sbot_firmware sbot_board_emulator hill_crossing sbot_monitor)
   add_test(NAME hil_emulator
            COMMAND ${SWARMBOT_UML_RUN} --vcan 3 --timeout 200 --
                    env SWARMBOT_FIRMWARE=$<TARGET_FILE:sbot_firmware> SWARMBOT_EMULATOR=$<TARGET_FILE:sbot_board_emulator>
-                       SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing>
+                       SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing> SWARMBOT_MONITOR=$<TARGET_FILE:sbot_monitor>
+                       SWARMBOT_HOST_STATUS_LOG=${CMAKE_CURRENT_SOURCE_DIR}/host_status_log.py
                        SWARMBOT_CHECK_DBC=${PROJECT_SOURCE_DIR}/tests/socketcan/check_dbc.py SWARMBOT_DBC=${SWARMBOT_SBOT_DBC}
                        SWARMBOT_HIL3_STRATEGIES=basic,coordination SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
                        SWARMBOT_HIL3_MAX_TICKS=600 SWARMBOT_HIL3_AUTHENTICATE=coordination

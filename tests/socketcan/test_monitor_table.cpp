@@ -60,16 +60,9 @@ TEST_CASE("sbot_monitor's table: state, strategy, LEDs, health, stale devices, m
     INFO(t);
     const auto r0 = row(t, 0);
     REQUIRE(r0.size() == 11);
-    CHECK(r0[0] == "0");
-    CHECK(r0[1] == "vcan0");
-    CHECK(r0[2] == "active");
-    CHECK(r0[3] == "41");
-    CHECK(r0[4] == "Lead s-bot / Rotate");
-    CHECK(r0[5] == "coordination");
-    CHECK(r0[6] == "rr-gb--r");
-    CHECK(r0[7] == "ok; host saw InvalidFrames");
-    CHECK(r0[8] == "-");
-    CHECK(r0[9] == "1 (bad_crc 1)");
+    using Cells = std::vector<std::string>;
+    CHECK(Cells(r0.begin(), r0.end() - 1) == Cells{"0", "vcan0", "active", "41", "Lead s-bot / Rotate", "coordination", "rr-gb--r",
+                                                   "ok; host saw InvalidFrames", "-", "1 (bad_crc 1)"});
     // 5 host frames and 21 board frames (no blobs) in half a second at 1 Mbit/s.
     std::uint64_t nominal = 0;
     for (const auto& m : messages)
@@ -78,15 +71,8 @@ TEST_CASE("sbot_monitor's table: state, strategy, LEDs, health, stale devices, m
     char load[32];
     std::snprintf(load, sizeof load, "%.2f-", 100.0 * static_cast<double>(nominal) / 0.5e6);
     CHECK(r0[10].rfind(load, 0) == 0);
-
-    const auto r1 = row(t, 1);  // nothing heard
-    CHECK(r1[2] == "unseen");
-    CHECK(r1[4] == "-");
-    CHECK(r1[5] == "-");
-    CHECK(r1[6] == "-");
-    CHECK(r1[7] == "no boards");
-    CHECK(r1[8] == "all");
-    CHECK(r1[10] == "0.00-0.00%");
+    // Nothing heard on the second bus.
+    CHECK(row(t, 1) == Cells{"1", "vcan1", "unseen", "-", "-", "-", "-", "no boards", "all", "0", "0.00-0.00%"});
 
     // The boards fall silent: stale after the limit (3 cycles), a board in error is named.
     for (int i = 0; i < 3; ++i) robots[0].boards.advance();
@@ -99,8 +85,6 @@ TEST_CASE("sbot_monitor's table: state, strategy, LEDs, health, stale devices, m
 
     // Before the controller starts: no state, no strategy.
     for (const Frame& f : encode_commands(c, 43, HostState::inactive)) robots[1].take(f);
-    const auto r1b = row(sbot_monitor::table(robots), 1);
-    CHECK(r1b[2] == "inactive");
-    CHECK(r1b[4] == "none");
-    CHECK(r1b[5] == "-");
+    const auto r1 = row(sbot_monitor::table(robots), 1);
+    CHECK(Cells(r1.begin() + 2, r1.begin() + 7) == Cells{"inactive", "43", "none", "-", "rr-gb--r"});
 }
