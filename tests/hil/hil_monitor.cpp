@@ -116,6 +116,64 @@ std::vector<std::vector<std::string>> monitor(const std::string& seconds) {
     return rows;
 }
 
+// Waits (at most ms) until `ready`; returns its last answer.
+template <class F>
+bool wait_until(F ready, long ms) {
+    const long deadline = now_ms() + ms;
+    while (!ready() && now_ms() < deadline) usleep(100000);
+    return ready();
+}
+
+// Robot k's HOST_STATUS frames against its firmware's log: the first says "none" (activation,
+// before the machine starts); every one that answers or pauses a tick carries the state the
+// firmware logged for its HostTick; every one with a state, the strategy. Adds the states seen.
+void check_bus(std::size_t k, const std::vector<Decoded>& frames, const std::vector<Logged>& log, std::set<std::string>& seen) {
+    const std::string bus = "vcan" + std::to_string(k);
+    std::vector<const Decoded*> mine;
+    for (const Decoded& d : frames)
+        if (d.interface == bus) mine.push_back(&d);
+    REQUIRE(!mine.empty());
+    CHECK(mine.front()->host_state == "inactive");
+    CHECK(mine.front()->active_state == "none");
+    std::size_t compared = 0, wrong = 0;
+    std::string first_wrong;
+    for (const Decoded* d : mine) {
+        if (d->active_state != "none" && d->strategy != "coordination") ++wrong;
+        if (d->host_state == "inactive") continue;  // announcing or stopping: not about a tick
+        ++compared;
+        seen.insert(d->active_state);
+        const std::string expected = logged_at(log, d->tick);
+        if (d->active_state != expected && ++wrong == 1)
+            first_wrong = "HostTick " + std::to_string(d->tick) + " " + d->host_state + ": HOST_STATUS says '" + d->active_state + "' (" +
+                          d->strategy + "), the firmware logged '" + expected + "'";
+    }
+    INFO(bus << ": " << compared << " frames compared; " << first_wrong);
+    CHECK(compared >= 20);
+    CHECK(wrong == 0);
+}
+
+// Robot k's rows of sbot_monitor's tables, during the run (`live`) and after the emulator was
+// killed (`after`), against its firmware's log.
+void check_rows(std::size_t k, const std::vector<std::string>& live, const std::vector<std::string>& after, const std::vector<Logged>& log) {
+    std::set<std::string> paths;
+    for (const Logged& e : log) paths.insert(e.path);
+    INFO("robot " << k);
+    CHECK(live[0] == std::to_string(k));
+    CHECK(live[1] == "vcan" + std::to_string(k));
+    CHECK((live[2] == "active" || live[2] == "waiting"));
+    CHECK(paths.count(live[4]) == 1);  // a state this robot's firmware was in
+    CHECK(live[5] == "coordination");
+    CHECK(live[7].rfind("ok", 0) == 0);
+    CHECK(live[8] == "-");
+    CHECK(live[9] == "0");
+    CHECK(std::stod(live[10]) > 0.0);
+    CHECK(after[2] == "stalled");
+    CHECK(after[4] == log.back().path);  // the state it stopped in
+    CHECK(after[5] == "coordination");
+    CHECK(after[7] == "no boards");
+    CHECK(after[8] == "all");
+}
+
 }  // namespace
 
 TEST_CASE("HIL 5: HOST_STATUS carries the state and strategy the firmware runs (canmatrix), and sbot_monitor shows them", "[hil][monitor]") {
@@ -135,24 +193,23 @@ TEST_CASE("HIL 5: HOST_STATUS carries the state and strategy the firmware runs (
                             "--lockstep-timeout-ms", "5000"},
                            emu_log);
     // Running: every firmware logged its first state.
-    const long deadline = now_ms() + 30000;
-    auto all_ticking = [&] {
-        for (const auto& l : fw_logs)
-            if (logged_states(slurp(l)).empty()) return false;
-        return true;
-    };
-    while (!all_ticking() && now_ms() < deadline) usleep(100000);
-    REQUIRE(all_ticking());
-    // Give the trial time to reach a state inside Lead s-bot or Follower s-bot (a path of two
+    REQUIRE(wait_until(
+        [&] {
+            for (const auto& l : fw_logs)
+                if (logged_states(slurp(l)).empty()) return false;
+            return true;
+        },
+        30000));
+    // Time for the trial to reach a state inside Lead s-bot or Follower s-bot (a path of two
     // names; seed 1 assembles at about tick 180), bounded: the checks below hold either way.
-    auto in_composite = [&] {
-        for (const auto& l : fw_logs)
-            for (const Logged& e : logged_states(slurp(l)))
-                if (e.path.find(" / ") != std::string::npos) return true;
-        return false;
-    };
-    const long composite_deadline = now_ms() + 20000;
-    while (!in_composite() && now_ms() < composite_deadline) usleep(200000);
+    wait_until(
+        [&] {
+            for (const auto& l : fw_logs)
+                for (const Logged& e : logged_states(slurp(l)))
+                    if (e.path.find(" / ") != std::string::npos) return true;
+            return false;
+        },
+        20000);
 
     const auto live = monitor("3");
     REQUIRE(kill(em, SIGKILL) == 0);  // the boards fall silent: each firmware pauses, then stalls
@@ -165,59 +222,19 @@ TEST_CASE("HIL 5: HOST_STATUS carries the state and strategy the firmware runs (
     kill(dump, SIGINT);
     CHECK(wait_exit(dump, 5000) >= 0);
 
-    std::vector<std::vector<Logged>> states;
-    for (const auto& l : fw_logs) states.push_back(logged_states(slurp(l)));
     const std::vector<Decoded> frames = decode_host_status(dump_log);
-    std::set<std::string> seen_states;
+    std::set<std::string> seen;
     for (std::size_t k = 0; k < robots; ++k) {
-        const std::string bus = "vcan" + std::to_string(k);
-        INFO(bus << ", firmware log:\n" << slurp(fw_logs[k]));
-        std::vector<const Decoded*> mine;
-        for (const Decoded& d : frames)
-            if (d.interface == bus) mine.push_back(&d);
-        REQUIRE(!mine.empty());
-        CHECK(mine.front()->host_state == "inactive");  // activation, before the machine starts
-        CHECK(mine.front()->active_state == "none");
-        std::size_t compared = 0, wrong = 0;
-        std::string first_wrong;
-        for (const Decoded* d : mine) {
-            if (d->active_state != "none" && d->strategy != "coordination") ++wrong;
-            if (d->host_state == "inactive") continue;  // announcing or stopping: not an answer to a tick
-            ++compared;
-            seen_states.insert(d->active_state);
-            const std::string expected = logged_at(states[k], d->tick);
-            if (d->active_state != expected && ++wrong == 1)
-                first_wrong = "HostTick " + std::to_string(d->tick) + " " + d->host_state + ": HOST_STATUS says '" + d->active_state +
-                              "' (" + d->strategy + "), the firmware logged '" + expected + "'";
-        }
-        INFO(first_wrong);
-        CHECK(compared >= 20);
-        CHECK(wrong == 0);
-
-        std::set<std::string> paths;
-        for (const Logged& e : states[k]) paths.insert(e.path);
-        const auto& row = live[k];
-        INFO("live row: " << row[4] << " / " << row[5] << " / " << row[7]);
-        CHECK(row[0] == std::to_string(k));
-        CHECK(row[1] == bus);
-        CHECK((row[2] == "active" || row[2] == "waiting"));
-        CHECK(paths.count(row[4]) == 1);  // a state this robot's firmware was in
-        CHECK(row[5] == "coordination");
-        CHECK(row[7].rfind("ok", 0) == 0);
-        CHECK(row[8] == "-");
-        CHECK(row[9] == "0");
-        CHECK(std::stod(row[10]) > 0.0);
-        const auto& stopped = after[k];
-        CHECK(stopped[2] == "stalled");
-        CHECK(stopped[4] == states[k].back().path);  // the state it stopped in
-        CHECK(stopped[5] == "coordination");
-        CHECK(stopped[7] == "no boards");
-        CHECK(stopped[8] == "all");
+        const std::vector<Logged> log = logged_states(slurp(fw_logs[k]));
+        INFO("vcan" << k << ", firmware log:\n" << slurp(fw_logs[k]));
+        REQUIRE(!log.empty());
+        check_bus(k, frames, log, seen);
+        check_rows(k, live[k], after[k], log);
     }
     std::string all;
-    for (const auto& s : seen_states) all += " '" + s + "'";
+    for (const auto& st : seen) all += " '" + st + "'";
     WARN("HIL 5: " << frames.size() << " HOST_STATUS frames decoded by canmatrix; states seen:" << all);
-    CHECK(seen_states.size() >= 2);
+    CHECK(seen.size() >= 2);
     for (const auto& p : fw_logs) unlink(p.c_str());
     for (const auto& p : {dump_log, emu_log}) unlink(p.c_str());
 }
