@@ -9,6 +9,7 @@ set_target_properties(can_tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BI
 
 swarmbot_catch_test(test_socketcan LABEL unit
   SOURCES test_codec.cpp test_can_error.cpp test_snapshot_assembler.cpp test_socketcan_hal.cpp test_resolution.cpp test_e2e.cpp
+          test_state_report.cpp
   LIBS swarmbot::hal_socketcan swarmbot::hal_mock)
 target_include_directories(test_socketcan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -43,4 +44,11 @@ endif()
 if(TARGET sbot_firmware)
   add_test(NAME sbot_firmware_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_cli.sh $<TARGET_FILE:sbot_firmware>)
   set_tests_properties(sbot_firmware_cli PROPERTIES LABELS unit)
+endif()
+# sbot_monitor: its table from the codec's frames (no CAN), and its command line (a missing
+# interface exits 2 naming --can; checked with if_nametoindex, so no CAN is needed either).
+if(TARGET sbot_monitor)
+  swarmbot_catch_test(test_sbot_monitor LABEL unit SOURCES test_monitor_table.cpp LIBS sbot_monitor_table)
+  add_test(NAME sbot_monitor_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/monitor_cli.sh $<TARGET_FILE:sbot_monitor>)
+  set_tests_properties(sbot_monitor_cli PROPERTIES LABELS unit)
 endif()
