@@ -171,10 +171,16 @@ TEST_CASE("connected coordination: a retreat runs along chains of 3, 5 and 8, wh
 }
 
 namespace {
-// Longest any s-bot stays in one state (state_dwell.hpp). The longest legitimate phases: Self
-// Assemble gives up at 120 s (self_assemble_give_up), and a swarm-bot of ten crosses the longest
-// layout (a 30 deg hill at 80 deg) in Connected Phototaxis in under 100 s.
-constexpr double dwell_bound_s = 180.0;
+// Longest any s-bot may stay in one state (state_dwell.hpp): the longest legitimate phases are
+// Self Assemble, which gives up at 120 s (self_assemble_give_up), and a swarm-bot driving the
+// arena's length in Connected Phototaxis, which the slowest (ten s-bots, half speed as its
+// members' tracks disagree) does within twice the time a lone s-bot at full speed takes. The
+// bound is their sum: 160 s in the 3 m arena, 306 s in the longest layout (13.95 m).
+constexpr double dwell_bound_base_s = 120.0;
+double dwell_bound(const Scenario& sc) {
+    const mock::WorldParams w = world_params(sc, 1);
+    return dwell_bound_base_s + 2.0 * w.arena_length / w.sbot.max_track_speed;
+}
 }  // namespace
 
 TEST_CASE("no s-bot of the refined controller stays in one state beyond the bound, for groups of 3 to 10") {
@@ -193,12 +199,12 @@ TEST_CASE("no s-bot of the refined controller stays in one state beyond the boun
                                                  << ", seed " << seed << " (" << failure_name(r.failure) << "): s-bot "
                                                  << dwell.longest().robot << " in " << dwell.state_path(dwell.longest()) << " for "
                                                  << dwell.longest_s() << " s from tick " << dwell.longest().from_tick);
-                    CHECK(dwell.longest_s() <= dwell_bound_s);
+                    CHECK(dwell.longest_s() <= dwell_bound(sc));
                 }
             }
         }
     }
-    std::printf("group sizes: longest dwell in one state of the refined controller %.1f s (bound %.0f s)\n", worst, dwell_bound_s);
+    std::printf("group sizes: longest dwell in one state of the refined controller %.1f s (bounds 160-306 s)\n", worst);
 }
 
 TEST_CASE("the dwell check fails on an s-bot held in one state") {
@@ -206,10 +212,45 @@ TEST_CASE("the dwell check fails on an s-bot held in one state") {
     // which has no way out of a random walk, stays there for the whole trial.
     Scenario sc;
     sc.robots = 1;
-    sc.time_limit_s = 2.0 * dwell_bound_s;
+    sc.time_limit_s = 2.0 * dwell_bound(sc);
     const StateTable table = state_table(Family::study, StrategyId::preemptive);
     StateDwellObserver dwell(table);
     run_trial(TrialSpec{StrategyId::preemptive, sc, 5, ControllerSpec::study()}, nullptr, Settings{}, &dwell);
     CHECK(dwell.state_path(dwell.longest()) == "Aggregate");
-    CHECK(dwell.longest_s() > dwell_bound_s);
+    CHECK(dwell.longest_s() > dwell_bound(sc));
+}
+
+TEST_CASE("groups of 4 and 6 on a 30 deg hill: the refined controller's rates, 200 trials a cell") {
+    // Regression bounds on seeds 320001-320200: each is the held-out rate (docs/results.md,
+    // seeds 600001-600200) less three standard errors of a 200-trial rate, so a controller that
+    // keeps its figures fails this about once in 700 runs a bound; the rates printed are the
+    // measured ones. Connected coordination misses the issue's goal from four s-bots on (it falls
+    // below basic at six): these bounds guard what it does, they do not claim the goal.
+    struct Cell {
+        StrategyId strategy;
+        std::size_t robots;
+        double angle_deg;
+        double held_out;  // success rate on the held-out seeds
+    };
+    const Cell cells[] = {
+        {StrategyId::coordination, 4, 0.0, 0.865}, {StrategyId::coordination, 4, 60.0, 0.825},
+        {StrategyId::coordination, 6, 0.0, 0.635}, {StrategyId::coordination, 6, 60.0, 0.420},
+        {StrategyId::basic, 4, 0.0, 0.845},        {StrategyId::basic, 6, 60.0, 0.850},
+    };
+    constexpr std::size_t trials = 200;
+    for (const Cell& cell : cells) {
+        Scenario sc;
+        sc.hill_slope_deg = 30.0;
+        sc.hill_angle_deg = cell.angle_deg;
+        sc.robots = cell.robots;
+        const std::vector<TrialSpec> specs = build_trials({cell.strategy}, {sc}, trials, 320001);
+        const std::vector<TrialRecord> records = run_trials_with(specs, 2, [](const TrialSpec& s, std::size_t) { return run_trial(s); });
+        const CellSummary c = summarise_cell(cell.strategy, sc, records);
+        const double se = std::sqrt(cell.held_out * (1.0 - cell.held_out) / static_cast<double>(trials));
+        const double bound = cell.held_out - 3.0 * se;
+        std::printf("group sizes: %s, %zu s-bots, 30 deg at %.0f deg: %.1f%% (held out %.1f%%, bound %.1f%%)\n",
+                    strategy_name(cell.strategy), cell.robots, cell.angle_deg, 100.0 * c.success_rate, 100.0 * cell.held_out,
+                    100.0 * bound);
+        CHECK(c.success_rate >= bound);
+    }
 }
