@@ -73,7 +73,8 @@ struct ControlContext {
     void note_steering_error(float bearing) {
         behaviours::GripInvitation& v = memory.invitation;
         const float error = wrap_angle(bearing - percepts.turret_angle);
-        const bool unaligned = std::cos(error) <= 0.7f, still = std::fabs(wrap_angle(error - v.last_steer_error)) < 0.01f;
+        // cos(error) <= 0.7: steer_tracks_towards does not drive; acos(0.7) = 0.7954 rad.
+        const bool unaligned = std::fabs(error) >= 0.7954f, still = std::fabs(error - v.last_steer_error) < 0.01f;
         if (percepts.gripper.connected || alone() || v.unseen_ticks >= params.alone_confirm_ticks) {
             v.stalled_ticks = 0;
         } else if (v.stalled_ticks < 3 * params.alone_confirm_ticks) {
