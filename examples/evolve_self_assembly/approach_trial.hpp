@@ -36,7 +36,7 @@ inline constexpr double trial_time_limit = 60.0;  // s of simulated time per app
 inline constexpr double max_start_distance = 0.5;  // m, centre to centre (camera range)
 inline constexpr double start_clearance = 0.03;    // m, at least this ring gap to every red s-bot
 inline constexpr double structure_x = 1.5, structure_y = 1.0;  // centre of the default 3 m x 2 m arena
-inline constexpr double max_chain_bend = 40.0 * 3.14159265358979323846 / 180.0;  // rad between links
+inline constexpr double max_chain_bend = 40.0 * pi_d / 180.0;  // rad between links
 
 // Disjoint id ranges (top two bits).
 enum class ConfigSet : std::uint64_t { training = 0, validation = 1, held_out = 2 };
@@ -156,12 +156,12 @@ inline TrialResult run_trial(const PerceptronWeights& weights, const ApproachCon
     mock::World& w = made.world();
     const auto centres = red_centres(c, w.params());
     for (std::size_t k = 0; k < c.red_count; ++k) {
-        if (w.set_pose(k, centres[k].x, centres[k].y, c.red_heading[k], 0.0)) return r;
+        if (w.set_pose(k, centres[k].x, centres[k].y, c.red_heading[k], 0.0).failed()) return r;
     }
     for (std::size_t k = 1; k < c.red_count; ++k) {
-        if (w.connect(k, k - 1, true)) return r;
+        if (w.connect(k, k - 1, true).failed()) return r;
     }
-    if (w.set_pose(a, c.assembler.x, c.assembler.y, c.assembler.heading, 0.0)) return r;
+    if (w.set_pose(a, c.assembler.x, c.assembler.y, c.assembler.heading, 0.0).failed()) return r;
 
     // The structure's LEDs, as Wait and Assembly Seed light them (steady state: no grip signal).
     std::array<ActuatorCommands, max_red> red_cmd{};

@@ -183,7 +183,7 @@ int serve_tick(mock::World& world, std::vector<std::unique_ptr<RobotLink>>& link
         world.hal(i).write(link.commands());
     }
     if (!o.lockstep && !stop_requested) {
-        socketcan::sleep_until_next_period(next, 100000000L, stop_requested);
+        socketcan::sleep_until_next_period(next, swarmbot::control_period_ns, stop_requested);
         for (std::size_t i = 0; i < links.size(); ++i) {
             if (links[i]->drain() == RobotLink::Wait::failed) return can_failure(*links[i], "receive failed", links[i]->error());
             world.hal(i).write(links[i]->commands());  // the last commands received (safe until the first)
@@ -251,7 +251,7 @@ int run(const board_emulator::Options& o) {
         if (rec.invalid & (1u << b)) reasons += std::string(reasons.empty() ? "" : ", ") + std::string(ex::invalidity_names[b]);
     const double wall_s = static_cast<double>(monotonic_ms() - started_ms) / 1000.0;
     std::fprintf(stderr, "sbot_board_emulator: trial ended after %llu ticks (%.1f s simulated, %.1f s wall): %s%s, hash %s%s%s\n",
-                 static_cast<unsigned long long>(rec.ticks), static_cast<double>(rec.ticks) * 0.1, wall_s,
+                 static_cast<unsigned long long>(rec.ticks), swarmbot::seconds_of(rec.ticks), wall_s,
                  rec.success ? "success" : "failure ", rec.success ? "" : ex::failure_name(rec.failure), ex::hash_hex(rec.trajectory_hash).c_str(),
                  rec.valid ? "" : "; INVALID: ", reasons.c_str());
     if (o.json && !write_json(*o.json, rec, o, late, bus)) {

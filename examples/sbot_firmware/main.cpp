@@ -132,7 +132,7 @@ int run(const Options& o) {
             last = s;
             last_safe = controller.safe_stopped();
         }
-        if (!o.lockstep) socketcan::sleep_until_next_period(next, 100000000L, stop_requested);
+        if (!o.lockstep) socketcan::sleep_until_next_period(next, swarmbot::control_period_ns, stop_requested);
     }
     const HalStatus stopped = controller.stop();  // deactivate: the safe state is commanded
     std::fprintf(stderr, "sbot_firmware: stopped after %llu ticks (safe state %s)\n", static_cast<unsigned long long>(controller.ticks()),

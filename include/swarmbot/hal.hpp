@@ -15,13 +15,14 @@
 
 #include <Eigen/Core>
 
+#include "swarmbot/units.hpp"
+
 namespace swarmbot {
 
 // ---- fixed sizes of the s-bot ----------------------------------------------------------
 inline constexpr std::size_t proximity_sensor_count = 15;  // IR sensors, 24 deg apart
 inline constexpr std::size_t led_count = 8;                // RGB LED groups, 45 deg apart
 inline constexpr std::size_t max_blobs = 24;               // camera blob capacity (nearest kept)
-inline constexpr float pi = 3.14159265358979323846f;
 inline constexpr float proximity_sensor_spacing_rad = 2.0f * pi / proximity_sensor_count;
 inline constexpr float led_spacing_rad = 2.0f * pi / led_count;
 inline constexpr std::uint16_t proximity_raw_max = 8191;  // 13-bit reading

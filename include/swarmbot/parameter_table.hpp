@@ -45,7 +45,8 @@ using P = Parameters;
 
 inline constexpr detail::Row controller_parameters[] = {
     // ---- timing and motion ----
-    detail::real<&detail::P::control_period>("control_period", "s", detail::closed(0.1, 0.1), detail::sbot,
+    detail::real<&detail::P::control_period>("control_period", "s", detail::closed(control_period, control_period),
+        detail::sbot,
         "the s-bot's 10 Hz control step (docs/sbot.md); fixed: the mock and the boards step at it", "control step"),
     detail::real<&detail::P::max_track_speed>("max_track_speed", "m/s", detail::positive(1.0), detail::choice,
         "of the order of the s-bot's top speed; equal to the mock's sbot.max_track_speed", "highest track speed commanded"),

@@ -8,6 +8,7 @@
 
 #include "swarmbot/angles.hpp"
 #include "swarmbot/refinements.hpp"
+#include "swarmbot/units.hpp"
 
 namespace swarmbot {
 
@@ -16,7 +17,7 @@ struct Parameters {
     Refinements refinements = Refinements::all();
 
     // ---- timing ----
-    float control_period = 0.1f;  // s; the s-bot's 10 Hz control step
+    float control_period = static_cast<float>(swarmbot::control_period);  // s; the s-bot's 10 Hz control step
 
     // ---- motion ----
     float max_track_speed = 0.15f;                    // m/s

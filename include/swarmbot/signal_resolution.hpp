@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "swarmbot/hal.hpp"
+#include "swarmbot/units.hpp"
 
 namespace swarmbot::resolution {
 
@@ -58,8 +59,6 @@ struct FixedPoint {
     friend constexpr bool operator==(const FixedPoint&, const FixedPoint&) = default;
 };
 
-inline constexpr double pi_d = 3.14159265358979323846;
-
 // ---- the s-bot's scalings ---------------------------------------------------------------------
 inline constexpr FixedPoint track_speed{0.0001, 0.0, -0.5, 0.5};     // m/s: 0.1 mm/s, covers +-0.3 m/s with margin
 inline constexpr FixedPoint turret_rate{0.0001, 0.0, -3.0, 3.0};     // rad/s: 0.1 mrad/s
@@ -75,26 +74,23 @@ inline constexpr FixedPoint blob_distance{0.0003, 0.0, 0.0, 0.6};    // m: 0.3 m
 static_assert(proximity.raw_max() == proximity_raw_max);
 static_assert(angle.raw_max() == 31415 && angle.raw_min() == -31415);
 
-// Wraps an angle to [-pi, pi) (what a board reports); non-finite angles give 0.
-inline float wrap_angle(float a) {
-    if (!std::isfinite(a)) return 0.0f;
-    constexpr double two_pi = 2.0 * pi_d;
-    double x = std::fmod(static_cast<double>(a) + pi_d, two_pi);
-    if (x < 0) x += two_pi;
-    const auto r = static_cast<float>(x - pi_d);
-    return r >= pi ? r - 2.0f * pi : r;
-}
-
 // ---- raw <-> physical, per kind of signal (the CAN codec packs and unpacks with these) -------
 inline std::int64_t encode_value(const FixedPoint& s, double v) { return s.to_raw(v); }
 inline float decode_value(const FixedPoint& s, std::int64_t raw) { return static_cast<float>(s.to_physical(raw)); }
-// Bearings are wrapped to [-pi, pi) before encoding; a decoded bearing at the +pi end of a range
-// wider than pi (a foreign sender) is folded back into [-pi, pi).
-inline std::int64_t encode_bearing(const FixedPoint& s, float a) { return s.to_raw(wrap_angle(a)); }
-inline float decode_bearing(const FixedPoint& s, std::int64_t raw) {
-    const auto f = static_cast<float>(s.to_physical(raw));
+// An angle as a board reports it: wrapped to [-pi, pi) in double and rounded to float (units.hpp's
+// wrap_angle_as), so an angle already in range keeps all its bits. Bearings are wrapped so before
+// encoding. A decoded bearing (physical value v in [-pi, 3 pi)) is rounded to float
+// and a result at or beyond +pi folded back by one turn in float, f - 2 pi: for v in [-pi, pi] this
+// is wrap_angle_as<float>(v); beyond pi (blob_bearing's top raw values decode to 3.1416) it may
+// differ from it in the last bit. The codec and the mock's quantisation share this one function,
+// so a reading decodes the same over CAN and in process.
+inline float board_angle(float a) { return wrap_angle_as<float>(static_cast<double>(a)); }
+inline std::int64_t encode_bearing(const FixedPoint& s, float a) { return s.to_raw(board_angle(a)); }
+inline float decoded_bearing(double v) {
+    const auto f = static_cast<float>(v);
     return f >= pi ? f - 2.0f * pi : f;
 }
+inline float decode_bearing(const FixedPoint& s, std::int64_t raw) { return decoded_bearing(s.to_physical(raw)); }
 
 inline float quantise(const FixedPoint& s, float v) { return decode_value(s, encode_value(s, v)); }
 inline float quantise_bearing(const FixedPoint& s, float a) { return decode_bearing(s, encode_bearing(s, a)); }

@@ -21,7 +21,7 @@ double worst_start_inclination(const mock::World& w) {
         const mock::RobotView v = w.robot(i);
         worst = std::max(worst, w.inclination(v.x, v.y));
         for (int k = 0; k < 16; ++k) {
-            const double a = k * 2.0 * 3.14159265358979 / 16;
+            const double a = k * 2.0 * pi_d / 16;
             worst = std::max(worst, w.inclination(v.x + r * std::cos(a), v.y + r * std::sin(a)));
         }
     }
@@ -42,7 +42,7 @@ TEST_CASE("scenario: no s-bot starts on a slope and the light stands on flat gro
                 const mock::Point light = w.params().light;
                 const double zone = w.params().target_zone_radius;
                 for (int k = 0; k < 16; ++k) {
-                    const double a = k * 2.0 * 3.14159265358979 / 16;
+                    const double a = k * 2.0 * pi_d / 16;
                     CHECK(w.inclination(light.x + zone * std::cos(a), light.y + zone * std::sin(a)) == 0.0);
                 }
             }

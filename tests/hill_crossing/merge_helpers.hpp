@@ -9,6 +9,7 @@
 
 #include "json_io.hpp"
 #include "merge.hpp"
+#include "swarmbot/units.hpp"
 
 namespace hc_test {
 
@@ -41,7 +42,7 @@ inline std::vector<ex::TrialRecord> fake_records(const std::vector<ex::TrialSpec
         r.trajectory_hash = 0xfedcba9876543210ull ^ s.seed;
         if (k == 0) {
             r.success = true;
-            r.completion_time_s = static_cast<double>(r.ticks) / 10.0;  // as mock::seconds_of
+            r.completion_time_s = swarmbot::seconds_of(r.ticks);  // as World::time()
             r.assembled = s.strategy == ex::StrategyId::coordination;
             r.swarmbot_size = r.assembled ? 3 : 1;
             if (r.assembled) r.time_to_assemble_s = 4.2;  // before the success, at 10.1 s or later

@@ -169,7 +169,7 @@ TEST_CASE("a seed nobody gripped drives alone to the light in Connected Phototax
         REQUIRE(made.ok());
         swarmbot::mock::World& w = made.world();
         // Turret facing away from the light (+x), tracks turned `track_angle` relative to it.
-        REQUIRE_FALSE(w.set_pose(0, 0.35, 1.0, 3.14159265358979, track_angle).has_value());
+        REQUIRE(w.set_pose(0, 0.35, 1.0, swarmbot::pi_d, track_angle).ok());
         swarmbot::Controller<B, swarmbot::mock::MockHAL> ctl(w.hal(0), 1);
         REQUIRE(w.hal(0).configure().ok());
         REQUIRE(w.hal(0).activate().ok());

@@ -3,7 +3,7 @@
 swarmbot_catch_test(test_mock_unit LABEL unit
   SOURCES test_validation.cpp test_terrain.cpp test_placement.cpp test_kinematics.cpp
           test_gripper.cpp test_sensors.cpp test_mock_hal.cpp test_swarmbot.cpp test_spatial_grid.cpp
-          test_camera_reference.cpp
+          test_camera_reference.cpp test_camera_kernels.cpp
   LIBS swarmbot::hal_mock)
 swarmbot_catch_test(test_mock_allocation LABEL unit SOURCES test_no_allocation.cpp LIBS swarmbot::hal_mock)
 swarmbot_catch_test(test_mock_integration LABEL integration

@@ -67,7 +67,7 @@ Expected reference_blobs(const WorldState& w, std::size_t i) {
                      [](const Candidate& a, const Candidate& b) { return a.quantised < b.quantised; });
     for (std::size_t k = 0; k < visible.size() && k < max_blobs; ++k) {
         const Candidate& c = visible[k];
-        out.blobs.push_back({c.colour, wrap_angle_f(fast_atan2(c.dy, c.dx) - self.heading),
+        out.blobs.push_back({c.colour, wrap_angle_as<float>(fast_atan2(c.dy, c.dx) - self.heading),
                        static_cast<float>(std::sqrt(c.d2))});
     }
     return out;
@@ -92,7 +92,7 @@ World random_scene(std::size_t robots, double side, std::uint64_t seed, bool sel
             if (clear) break;
         }
         placed.push_back(q);
-        REQUIRE_FALSE(w.set_pose(i, q.x, q.y, rng.uniform(-3.14f, 3.14f), 0.0).has_value());
+        REQUIRE(w.set_pose(i, q.x, q.y, rng.uniform(-3.14f, 3.14f), 0.0).ok());
         ActuatorCommands cmd;
         for (Colour& c : cmd.leds) c = static_cast<Colour>(rng.below(4));
         REQUIRE(w.hal(i).write(cmd).ok());

@@ -14,11 +14,11 @@ TEST_CASE("10,000 ticks of driving into each other and the walls: no overlap bey
     p.start_zone = Zone{{0.3, 0.6}, 0.5, 0.8};
     World w = make_world(p);
     // One swarm-bot of 3 among 17 lone robots.
-    REQUIRE_FALSE(w.set_pose(0, 0.8, 0.6, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 0.3, 0.2, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(1, 0, true).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 0.3, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(2, 1, true).has_value());
+    REQUIRE(w.set_pose(0, 0.8, 0.6, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 0.3, 0.2, 0.0, 0.0).ok());
+    REQUIRE(w.connect(1, 0, true).ok());
+    REQUIRE(w.set_pose(2, 0.3, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.connect(2, 1, true).ok());
     Random rng(5);
     double worst = 0.0;
     std::uint64_t worst_tick = 0;
@@ -52,9 +52,9 @@ TEST_CASE("10,000 ticks of driving into each other and the walls: no overlap bey
 
 TEST_CASE("overlapping placements are separated by the next step", "[mock][collisions]") {
     World w = make_world(bare_params(3));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.05, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 1.0, 1.0, 0.0, 0.0).has_value());  // coincident
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.05, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(2, 1.0, 1.0, 0.0, 0.0).ok());  // coincident
     CHECK(w.max_overlap() > 0.05);
     w.step();
     CHECK(w.max_overlap() <= 0.001);
@@ -66,11 +66,11 @@ TEST_CASE("a push is shared in inverse proportion to the bodies' masses", "[mock
     const double r = p.sbot.radius;
     // A swarm-bot of two along x (robot 1 grips robot 0 from the left), and a lone robot 2
     // overlapping robot 0 by 3 cm from the right. Robot 3 stands far away.
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 0.5, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(1, 0, true).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 1.0 + 2.0 * r - 0.03, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(3, 2.5, 1.8, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 0.5, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.connect(1, 0, true).ok());
+    REQUIRE(w.set_pose(2, 1.0 + 2.0 * r - 0.03, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(3, 2.5, 1.8, 0.0, 0.0).ok());
     const double pair_x = w.robot(0).x, lone_x = w.robot(2).x, other_x = w.robot(1).x;
     w.step();
     CHECK(w.max_overlap() <= 0.001);
@@ -79,10 +79,10 @@ TEST_CASE("a push is shared in inverse proportion to the bodies' masses", "[mock
     CHECK(pair_x - w.robot(0).x == Approx(0.01).margin(0.001));
     CHECK(other_x - w.robot(1).x == Approx(0.01).margin(0.001));
     // Two lone robots: half each.
-    REQUIRE_FALSE(w.release(1).has_value());
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 0.5, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 1.0 + 2.0 * r - 0.03, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.release(1).ok());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 0.5, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(2, 1.0 + 2.0 * r - 0.03, 1.0, 0.0, 0.0).ok());
     w.step();
     CHECK(w.robot(2).x - (1.0 + 2.0 * r - 0.03) == Approx(0.015).margin(0.001));
     CHECK(1.0 - w.robot(0).x == Approx(0.015).margin(0.001));

@@ -11,8 +11,8 @@ namespace {
 World pair(double gap, double angle_deg = 0.0, std::size_t robots = 2) {
     World w = make_world(bare_params(robots));
     const double d = 0.116 + gap, a = deg_to_rad(angle_deg);
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.0 + d * std::cos(a), 1.0 + d * std::sin(a), 2.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.0 + d * std::cos(a), 1.0 + d * std::sin(a), 2.0, 0.0).ok());
     return w;
 }
 }  // namespace
@@ -48,7 +48,7 @@ TEST_CASE("closing on nothing leaves the gripper closed and empty", "[mock][grip
     CHECK(s.gripper.aperture == 0.0f);
     CHECK(w.robot(0).gripper_closed);
     // A closed gripper does not grip later, even with a ring between the jaws: open first.
-    REQUIRE_FALSE(w.set_pose(1, 1.0 + 0.126, 1.0, 2.0, 0.0).has_value());
+    REQUIRE(w.set_pose(1, 1.0 + 0.126, 1.0, 2.0, 0.0).ok());
     w.step();
     CHECK_FALSE(w.robot(0).connected);
     drive(w, 0, 0, 0, 0, GripperCommand::open);
@@ -71,11 +71,11 @@ TEST_CASE("a ring off the gripper axis beyond the tolerance is not between the j
 
 TEST_CASE("opening releases only this gripper's grip", "[mock][gripper]") {
     World w = make_world(bare_params(3));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.3, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 1.6, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(1, 2, true).has_value());
-    REQUIRE_FALSE(w.connect(0, 1, true).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.3, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(2, 1.6, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.connect(1, 2, true).ok());
+    REQUIRE(w.connect(0, 1, true).ok());
     CHECK(w.robot(0).swarmbot_size == 3);  // chains merge into one swarm-bot
     drive(w, 1, 0, 0, 0, GripperCommand::open);
     w.step();
@@ -88,20 +88,20 @@ TEST_CASE("opening releases only this gripper's grip", "[mock][gripper]") {
 
 TEST_CASE("gripping a member of a swarm-bot merges the swarm-bots", "[mock][gripper]") {
     World w = make_world(bare_params(4));
-    REQUIRE_FALSE(w.set_pose(0, 0.6, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 1.6, 1.0, pi_d / 2.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(3, 1.6, 0.5, pi_d / 2.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(0, 1, true).has_value());
-    REQUIRE_FALSE(w.connect(3, 2, true).has_value());
+    REQUIRE(w.set_pose(0, 0.6, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(2, 1.6, 1.0, pi_d / 2.0, 0.0).ok());
+    REQUIRE(w.set_pose(3, 1.6, 0.5, pi_d / 2.0, 0.0).ok());
+    REQUIRE(w.connect(0, 1, true).ok());
+    REQUIRE(w.connect(3, 2, true).ok());
     CHECK(w.swarmbot_count() == 2);
     // Bring robot 1 (released from robot 0 so that it may be placed) to robot 2's ring, re-attach
     // robot 0 behind it, then let robot 1 close on robot 2: the two swarm-bots become one.
-    CHECK(w.connect(1, 2).has_value());  // robot 2 is 0.6 m away: not between the jaws
-    CHECK(w.set_pose(1, 1.4, 1.0, 0.0, 0.0).has_value());  // members cannot be placed
-    REQUIRE_FALSE(w.release(0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.6 - 0.126, 1.0 + (w.robot(2).y - 1.0), 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(0, 1, true).has_value());
+    CHECK(w.connect(1, 2).failed());  // robot 2 is 0.6 m away: not between the jaws
+    CHECK(w.set_pose(1, 1.4, 1.0, 0.0, 0.0).failed());  // members cannot be placed
+    REQUIRE(w.release(0).ok());
+    REQUIRE(w.set_pose(1, 1.6 - 0.126, 1.0 + (w.robot(2).y - 1.0), 0.0, 0.0).ok());
+    REQUIRE(w.connect(0, 1, true).ok());
     drive(w, 1, 0, 0, 0, GripperCommand::close);
     w.step();
     CHECK(w.robot(1).grips == 2);
@@ -113,24 +113,24 @@ TEST_CASE("gripping a member of a swarm-bot merges the swarm-bots", "[mock][grip
 TEST_CASE("the force hook places the gripper in gripping position", "[mock][gripper]") {
     WorldParams p = bare_params(2);
     World w = make_world(p);
-    REQUIRE_FALSE(w.set_pose(0, 0.5, 0.5, 0.7, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.5, 1.0, 0.0, 0.0).has_value());
-    CHECK(w.connect(0, 1).has_value());  // too far without force
-    REQUIRE_FALSE(w.connect(0, 1, true).has_value());
+    REQUIRE(w.set_pose(0, 0.5, 0.5, 0.7, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.5, 1.0, 0.0, 0.0).ok());
+    CHECK(w.connect(0, 1).failed());  // too far without force
+    REQUIRE(w.connect(0, 1, true).ok());
     const RobotView a = w.robot(0), b = w.robot(1);
     CHECK(dist(a, b) == Approx(2.0 * p.sbot.radius + p.sbot.grip_gap));
     CHECK(std::atan2(b.y - a.y, b.x - a.x) == Approx(0.7));
     CHECK(a.connected);
-    CHECK(w.connect(0, 1).has_value());  // already gripping
-    CHECK(w.connect(1, 1).has_value());  // itself
+    CHECK(w.connect(0, 1).failed());  // already gripping
+    CHECK(w.connect(1, 1).failed());  // itself
 }
 
 TEST_CASE("gripper failures make a close fail, seeded", "[mock][gripper][faults]") {
     WorldParams p = bare_params(2);
     p.faults.gripper_failure_probability = 1.0;
     World w = make_world(p);
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.126, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.126, 1.0, 0.0, 0.0).ok());
     drive(w, 0, 0, 0, 0, GripperCommand::close);
     w.step();
     CHECK_FALSE(w.robot(0).connected);
@@ -140,8 +140,8 @@ TEST_CASE("gripper failures make a close fail, seeded", "[mock][gripper][faults]
 TEST_CASE("a robot cannot grip the robot that grips it", "[mock][gripper]") {
     // Robots 0 and 1 face each other, each ring between the other's jaws.
     World w = make_world(bare_params(2));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.126, 1.0, pi_d, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.126, 1.0, pi_d, 0.0).ok());
     CHECK(read(w, 0).gripper.object_between_jaws);
     CHECK(read(w, 1).gripper.object_between_jaws);
     drive(w, 1, 0, 0, 0, GripperCommand::close);
@@ -159,8 +159,8 @@ TEST_CASE("a robot cannot grip the robot that grips it", "[mock][gripper]") {
     CHECK(w.robot(0).swarmbot_size == 2);
     // Both closing in the same step: the first in index order grips, the other closes empty.
     World both = make_world(bare_params(2));
-    REQUIRE_FALSE(both.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(both.set_pose(1, 1.126, 1.0, pi_d, 0.0).has_value());
+    REQUIRE(both.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(both.set_pose(1, 1.126, 1.0, pi_d, 0.0).ok());
     drive(both, 0, 0, 0, 0, GripperCommand::close);
     drive(both, 1, 0, 0, 0, GripperCommand::close);
     both.step();
@@ -172,11 +172,11 @@ TEST_CASE("a robot cannot grip the robot that grips it", "[mock][gripper]") {
 
 TEST_CASE("the connect hook refuses a mutual grip, with or without force", "[mock][gripper]") {
     World w = make_world(bare_params(2));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.126, 1.0, pi_d, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(1, 0).has_value());
-    CHECK(w.connect(0, 1).has_value());
-    CHECK(w.connect(0, 1, true).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.126, 1.0, pi_d, 0.0).ok());
+    REQUIRE(w.connect(1, 0).ok());
+    CHECK(w.connect(0, 1).failed());
+    CHECK(w.connect(0, 1, true).failed());
     CHECK_FALSE(w.robot(0).connected);
     CHECK(w.robot(0).x == 1.0);  // a refused forced connection moves nothing
     CHECK(w.robot(0).y == 1.0);
@@ -188,8 +188,8 @@ World slow_pair(double jaw_speed, double gap = 0.01) {
     WorldParams p = bare_params(2);
     p.sbot.gripper_jaw_speed = jaw_speed;
     World w = make_world(p);
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.0 + 0.116 + gap, 1.0, 2.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.0 + 0.116 + gap, 1.0, 2.0, 0.0).ok());
     return w;
 }
 void step_n(World& w, int n) {
@@ -246,20 +246,20 @@ TEST_CASE("slow jaws grip a ring only if it is between them when they reach its 
     World late = slow_pair(0.7, 0.05);
     drive(late, 0, 0, 0, 0, GripperCommand::close);
     step_n(late, 4);
-    REQUIRE_FALSE(late.set_pose(1, 1.0 + 0.126, 1.0, 2.0, 0.0).has_value());
+    REQUIRE(late.set_pose(1, 1.0 + 0.126, 1.0, 2.0, 0.0).ok());
     CHECK(steps_to_grip(late, 30) == 6);
     // In reach when the close starts, gone before the jaws reach its width: closes empty.
     World gone = slow_pair(0.7);
     drive(gone, 0, 0, 0, 0, GripperCommand::close);
     step_n(gone, 4);
-    REQUIRE_FALSE(gone.set_pose(1, 1.5, 1.0, 2.0, 0.0).has_value());
+    REQUIRE(gone.set_pose(1, 1.5, 1.0, 2.0, 0.0).ok());
     CHECK(steps_to_grip(gone, 30) == 30);
     CHECK(gone.robot(0).aperture == 0.0);
     // In reach only after the jaws passed its width: not gripped.
     World passed = slow_pair(0.7, 0.05);
     drive(passed, 0, 0, 0, 0, GripperCommand::close);
     step_n(passed, 12);
-    REQUIRE_FALSE(passed.set_pose(1, 1.0 + 0.126, 1.0, 2.0, 0.0).has_value());
+    REQUIRE(passed.set_pose(1, 1.0 + 0.126, 1.0, 2.0, 0.0).ok());
     CHECK(steps_to_grip(passed, 30) == 30);
 }
 

@@ -32,8 +32,8 @@ TEST_CASE("lifecycle: read and write need configure then activate", "[mock][hal]
 
 TEST_CASE("activate and deactivate command the safe state, gripper unchanged", "[mock][hal]") {
     World w = make_world(bare_params(2));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.125, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.125, 1.0, 0.0, 0.0).ok());
     ActuatorCommands c;
     c.left_track_speed = c.right_track_speed = 0.1f;
     c.leds.fill(Colour::red);
@@ -52,7 +52,7 @@ TEST_CASE("activate and deactivate command the safe state, gripper unchanged", "
 
 TEST_CASE("a command with a non-finite speed is refused and stops the robot", "[mock][hal]") {
     World w = make_world(bare_params(1));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
     drive(w, 0, 0.1, 0.1);
     ActuatorCommands bad;
     bad.left_track_speed = std::numeric_limits<float>::quiet_NaN();
@@ -69,8 +69,8 @@ TEST_CASE("a command with a non-finite speed is refused and stops the robot", "[
 
 TEST_CASE("the world survives being moved: HALs still see it", "[mock][hal]") {
     World a = make_world(bare_params(2));
-    REQUIRE_FALSE(a.set_pose(1, 1.2, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(a.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(a.set_pose(1, 1.2, 1.0, 0.0, 0.0).ok());
+    REQUIRE(a.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
     World b = std::move(a);
     drive(b, 0, 0.1, 0.1);
     b.step();
@@ -82,10 +82,10 @@ TEST_CASE("in_target_zone and all_in_target_zone follow the light", "[mock][hal]
     WorldParams p = bare_params(2);
     World w = make_world(p);
     CHECK_FALSE(w.all_in_target_zone());
-    REQUIRE_FALSE(w.set_pose(0, p.light.x - 0.2, p.light.y, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, p.light.x - 0.2, p.light.y, 0.0, 0.0).ok());
     CHECK(w.robot(0).in_target_zone);
     CHECK_FALSE(w.all_in_target_zone());
-    REQUIRE_FALSE(w.set_pose(1, p.light.x - 0.1, p.light.y + 0.2, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(1, p.light.x - 0.1, p.light.y + 0.2, 0.0, 0.0).ok());
     CHECK(w.all_in_target_zone());
     CHECK(w.in_target_zone_count() == 2);
 }

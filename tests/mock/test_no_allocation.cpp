@@ -25,7 +25,7 @@ TEST_CASE("a steady-state tick allocates nothing", "[mock][allocation]") {
     p.robots = 12;
     p.hill.slope_deg = 25.0;
     World w = make_world(p);
-    REQUIRE_FALSE(w.connect(1, 0, true).has_value());
+    REQUIRE(w.connect(1, 0, true).ok());
     Random rng(3);
     SensorSnapshot s;
     auto tick = [&] {

@@ -50,11 +50,11 @@ TEST_CASE("place_robots = false parks robots apart for set_pose", "[mock][placem
     World w = make_world(bare_params(30));
     for (std::size_t i = 0; i < 30; ++i)
         for (std::size_t j = i + 1; j < 30; ++j) CHECK(dist(w.robot(i), w.robot(j)) >= 0.116);
-    REQUIRE_FALSE(w.set_pose(3, 1.0, 1.0, 0.5, -0.25).has_value());
+    REQUIRE(w.set_pose(3, 1.0, 1.0, 0.5, -0.25).ok());
     CHECK(w.robot(3).x == 1.0);
     CHECK(w.robot(3).heading == 0.5);
     CHECK(w.robot(3).track_angle == -0.25);
-    CHECK(w.set_pose(3, 0.01, 1.0, 0.0, 0.0).has_value());     // through the wall
-    CHECK(w.set_pose(99, 1.0, 1.0, 0.0, 0.0).has_value());     // no such robot
-    CHECK(w.set_pose(3, std::nan(""), 1.0, 0.0, 0.0).has_value());
+    CHECK(w.set_pose(3, 0.01, 1.0, 0.0, 0.0).failed());     // through the wall
+    CHECK(w.set_pose(99, 1.0, 1.0, 0.0, 0.0).failed());     // no such robot
+    CHECK(w.set_pose(3, std::nan(""), 1.0, 0.0, 0.0).failed());
 }

@@ -9,8 +9,8 @@ using namespace mock_test;
 namespace {
 World two_robots(double dx, double dy, double heading0 = 0.0) {
     World w = make_world(bare_params(2));
-    REQUIRE_FALSE(w.set_pose(0, 1.5, 1.0, heading0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.5 + dx, 1.0 + dy, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.5, 1.0, heading0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.5 + dx, 1.0 + dy, 0.0, 0.0).ok());
     return w;
 }
 void light_all(World& w, std::size_t i, Colour c) {
@@ -38,8 +38,8 @@ TEST_CASE("proximity: sensor i looks at i * 24 deg counter-clockwise from the gr
     for (std::size_t k = 0; k < proximity_sensor_count; ++k) {
         const double a = static_cast<double>(k) * deg_to_rad(24.0) + 0.4;  // turret heading 0.4
         World w = make_world(bare_params(2));
-        REQUIRE_FALSE(w.set_pose(0, 1.5, 1.0, 0.4, 0.0).has_value());
-        REQUIRE_FALSE(w.set_pose(1, 1.5 + 0.15 * std::cos(a), 1.0 + 0.15 * std::sin(a), 0.0, 0.0).has_value());
+        REQUIRE(w.set_pose(0, 1.5, 1.0, 0.4, 0.0).ok());
+        REQUIRE(w.set_pose(1, 1.5 + 0.15 * std::cos(a), 1.0 + 0.15 * std::sin(a), 0.0, 0.0).ok());
         const auto d = proximity_distances(w.state(), 0);
         CHECK(d[k] == Approx(0.15 - 0.116).margin(1e-6));
         std::size_t nearest = 0;
@@ -51,13 +51,13 @@ TEST_CASE("proximity: sensor i looks at i * 24 deg counter-clockwise from the gr
 
 TEST_CASE("proximity: walls are seen within the cone, nothing reads 0", "[mock][proximity]") {
     World w = make_world(bare_params(1));
-    REQUIRE_FALSE(w.set_pose(0, 0.158, 1.0, pi_d, 0.0).has_value());  // facing the x = 0 wall
+    REQUIRE(w.set_pose(0, 0.158, 1.0, pi_d, 0.0).ok());  // facing the x = 0 wall
     auto d = proximity_distances(w.state(), 0);
     CHECK(d[0] == Approx(0.1).margin(1e-9));
     // Sensor 1 sits 24 deg round the ring and looks 24 deg off the wall normal; its cone edge
     // (12 deg off the normal) is nearest.
     CHECK(d[1] == Approx((0.158 - 0.058 * std::cos(deg_to_rad(24.0))) / std::cos(deg_to_rad(12.0))).margin(1e-6));
-    REQUIRE_FALSE(w.set_pose(0, 1.5, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.5, 1.0, 0.0, 0.0).ok());
     for (std::uint16_t raw : read(w, 0).proximity) CHECK(raw == 0);
 }
 
@@ -66,8 +66,8 @@ TEST_CASE("proximity noise is off by default and seeded when on", "[mock][proxim
     p.faults.proximity_noise = 0.2;
     World a = make_world(p), b = make_world(p);
     for (World* w : {&a, &b}) {
-        REQUIRE_FALSE(w->set_pose(0, 1.5, 1.0, 0.0, 0.0).has_value());
-        REQUIRE_FALSE(w->set_pose(1, 1.5 + 0.14, 1.0, 0.0, 0.0).has_value());
+        REQUIRE(w->set_pose(0, 1.5, 1.0, 0.0, 0.0).ok());
+        REQUIRE(w->set_pose(1, 1.5 + 0.14, 1.0, 0.0, 0.0).ok());
     }
     const std::uint16_t exact = proximity_raw_from_distance(0.024f);
     bool varied = false;
@@ -105,29 +105,29 @@ TEST_CASE("camera: range is 0.5 m from the observer's centre to the LED", "[mock
     SensorSnapshot s = read(w, 0);
     REQUIRE(s.camera.count == 1);  // only the group facing the observer is within 0.5 m
     CHECK(s.camera.blobs[0].distance <= 0.5f);
-    REQUIRE_FALSE(w.set_pose(1, 1.5 + 0.5 + 0.058 + 0.001, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(1, 1.5 + 0.5 + 0.058 + 0.001, 1.0, 0.0, 0.0).ok());
     CHECK(read(w, 0).camera.count == 0);
 }
 
 TEST_CASE("camera: a robot in between hides the LEDs behind it", "[mock][camera]") {
     World w = make_world(bare_params(3));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.4, 1.0, 0.0, 0.0).has_value());  // target
-    REQUIRE_FALSE(w.set_pose(2, 1.2, 1.0, 0.0, 0.0).has_value());  // occluder, unlit
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.4, 1.0, 0.0, 0.0).ok());  // target
+    REQUIRE(w.set_pose(2, 1.2, 1.0, 0.0, 0.0).ok());  // occluder, unlit
     ActuatorCommands cmd;
     cmd.leds[4] = Colour::red;
     REQUIRE(w.hal(1).write(cmd).ok());
     CHECK(read(w, 0).camera.count == 0);
-    REQUIRE_FALSE(w.set_pose(2, 1.2, 1.2, 0.0, 0.0).has_value());  // out of the line of sight
+    REQUIRE(w.set_pose(2, 1.2, 1.2, 0.0, 0.0).ok());  // out of the line of sight
     CHECK(read(w, 0).camera.count == 1);
 }
 
 TEST_CASE("camera: blobs are capped at max_blobs, nearest first", "[mock][camera]") {
     World w = make_world(bare_params(6));
-    REQUIRE_FALSE(w.set_pose(0, 1.5, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.5, 1.0, 0.0, 0.0).ok());
     const double ring[5][2] = {{0.2, 0.0}, {0.0, 0.25}, {-0.3, 0.0}, {0.0, -0.35}, {0.28, 0.28}};
     for (std::size_t j = 1; j < 6; ++j) {
-        REQUIRE_FALSE(w.set_pose(j, 1.5 + ring[j - 1][0], 1.0 + ring[j - 1][1], 0.3 * static_cast<double>(j), 0.0).has_value());
+        REQUIRE(w.set_pose(j, 1.5 + ring[j - 1][0], 1.0 + ring[j - 1][1], 0.3 * static_cast<double>(j), 0.0).ok());
         light_all(w, j, Colour::green);
     }
     const SensorSnapshot s = read(w, 0);
@@ -142,11 +142,11 @@ TEST_CASE("camera: blobs are capped at max_blobs, nearest first", "[mock][camera
 TEST_CASE("camera: the light's bearing is in the turret frame", "[mock][camera]") {
     WorldParams p = bare_params(1);
     World w = make_world(p);
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
     CHECK(read(w, 0).camera.light_bearing == Approx(0.0f).margin(1e-5));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, pi_d / 2.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, pi_d / 2.0, 0.0).ok());
     CHECK(read(w, 0).camera.light_bearing == Approx(-pi / 2.0f).margin(1e-5));
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 0.5, pi_d, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 0.5, pi_d, 0.0).ok());
     const double expect = wrap_angle(std::atan2(0.5, 1.9) - pi_d);
     CHECK(read(w, 0).camera.light_bearing == Approx(expect).margin(1e-4));
 }
@@ -155,8 +155,8 @@ TEST_CASE("camera misses are seeded and drop blobs", "[mock][camera][faults]") {
     WorldParams p = bare_params(2);
     p.faults.camera_miss_probability = 0.5;
     World w = make_world(p);
-    REQUIRE_FALSE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.2, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.2, 1.0, 0.0, 0.0).ok());
     light_all(w, 1, Colour::red);
     int total = 0;
     for (int t = 0; t < 50; ++t) total += read(w, 0).camera.count;
@@ -180,7 +180,7 @@ TEST_CASE("accelerometer: inclination and the uphill direction are recoverable",
     const double x = p.start_zone.centre.x + p.hill.position - 0.1 - 0.6;  // on the rising slope: uphill +x
     const double t = std::tan(deg_to_rad(12.0));
     for (double heading : {0.0, 0.7, pi_d / 2.0, 2.5, pi_d - 1e-9, -2.0, -pi_d / 2.0, -0.4}) {
-        REQUIRE_FALSE(w.set_pose(0, x, 1.0, heading, 0.0).has_value());
+        REQUIRE(w.set_pose(0, x, 1.0, heading, 0.0).ok());
         const Eigen::Vector3f a = read(w, 0).accelerometer;
         const double incl = std::atan2(std::hypot(a.x(), a.y()), a.z());
         const double uphill = std::atan2(a.y(), a.x());  // in the turret frame
@@ -193,7 +193,7 @@ TEST_CASE("accelerometer: inclination and the uphill direction are recoverable",
     // Facing along or across the slope the bearing is exact.
     const double exact[4][2] = {{0.0, 0.0}, {pi_d / 2.0, -pi_d / 2.0}, {-pi_d / 2.0, pi_d / 2.0}, {pi_d - 1e-9, pi_d}};
     for (const auto& e : exact) {
-        REQUIRE_FALSE(w.set_pose(0, x, 1.0, e[0], 0.0).has_value());
+        REQUIRE(w.set_pose(0, x, 1.0, e[0], 0.0).ok());
         const Eigen::Vector3f a = read(w, 0).accelerometer;
         CHECK(std::abs(wrap_angle(std::atan2(a.y(), a.x()) - e[1])) < 1e-5);
     }

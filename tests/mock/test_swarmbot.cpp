@@ -16,10 +16,10 @@ World line(std::size_t n, double heading = 0.0, double drive_efficiency = effici
     WorldParams p = bare_params(n);
     p.sbot.connected_drive_efficiency = drive_efficiency;
     World w = make_world(p);
-    REQUIRE_FALSE(w.set_pose(0, 1.5, 1.0, heading, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 1.5, 1.0, heading, 0.0).ok());
     for (std::size_t i = 1; i < n; ++i) {
-        REQUIRE_FALSE(w.set_pose(i, 0.3 + 0.2 * static_cast<double>(i), 0.3, heading, 0.0).has_value());
-        REQUIRE_FALSE(w.connect(i, i - 1, true).has_value());
+        REQUIRE(w.set_pose(i, 0.3 + 0.2 * static_cast<double>(i), 0.3, heading, 0.0).ok());
+        REQUIRE(w.connect(i, i - 1, true).ok());
     }
     return w;
 }
@@ -42,8 +42,8 @@ TEST_CASE("a swarm-bot member's tracks achieve connected_drive_efficiency of the
         World w = line(3, 0.0, e);
         // Robot 2 lets go of the pair 0-1 and drives beside it, alone: it achieves the whole
         // command, the pair's members only the share.
-        REQUIRE_FALSE(w.release(2).has_value());
-        REQUIRE_FALSE(w.set_pose(2, 1.0, 1.6, 0.0, 0.0).has_value());
+        REQUIRE(w.release(2).ok());
+        REQUIRE(w.set_pose(2, 1.0, 1.6, 0.0, 0.0).ok());
         const double line_x0 = w.robot(0).x, lone_x0 = w.robot(2).x;
         for (int t = 0; t < 10; ++t) {
             for (std::size_t i = 0; i < 3; ++i) drive(w, i, 0.1, 0.1);
@@ -75,8 +75,8 @@ TEST_CASE("the twist is the least-squares fit of the members' demands", "[mock][
     w.step();
     CHECK(w.robot(0).x == Approx(x1).margin(1e-12));
     // Sideways pulls at the two ends turn the pair about its centre.
-    REQUIRE_FALSE(w.set_turret_angle(0, pi_d / 2.0).has_value());
-    REQUIRE_FALSE(w.set_turret_angle(1, -pi_d / 2.0).has_value());
+    REQUIRE(w.set_turret_angle(0, pi_d / 2.0).ok());
+    REQUIRE(w.set_turret_angle(1, -pi_d / 2.0).ok());
     drive(w, 0, 0.05, 0.05);
     drive(w, 1, 0.05, 0.05);
     const double cx = 0.5 * (w.robot(0).x + w.robot(1).x), cy = 0.5 * (w.robot(0).y + w.robot(1).y);
@@ -104,15 +104,15 @@ TEST_CASE("1,000 ticks of arbitrary commands keep every pairwise distance to 1e-
     p.light = {5.9, 3.0};
     World w = make_world(p);
     // A T-shaped swarm-bot of 5 near the arena centre.
-    REQUIRE_FALSE(w.set_pose(0, 3.0, 3.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 1.0, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(1, 0, true).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 1.0, 2.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(2, 1, true).has_value());
-    REQUIRE_FALSE(w.set_pose(3, 4.0, 1.0, pi_d / 2.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(3, 1, true).has_value());  // from below, 90 deg to the line
-    REQUIRE_FALSE(w.set_pose(4, 4.0, 5.0, -pi_d / 2.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(4, 1, true).has_value());  // from above
+    REQUIRE(w.set_pose(0, 3.0, 3.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 1.0, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.connect(1, 0, true).ok());
+    REQUIRE(w.set_pose(2, 1.0, 2.0, 0.0, 0.0).ok());
+    REQUIRE(w.connect(2, 1, true).ok());
+    REQUIRE(w.set_pose(3, 4.0, 1.0, pi_d / 2.0, 0.0).ok());
+    REQUIRE(w.connect(3, 1, true).ok());  // from below, 90 deg to the line
+    REQUIRE(w.set_pose(4, 4.0, 5.0, -pi_d / 2.0, 0.0).ok());
+    REQUIRE(w.connect(4, 1, true).ok());  // from above
     REQUIRE(w.robot(0).swarmbot_size == 5);
     std::vector<double> d0;
     for (std::size_t i = 0; i < 5; ++i)

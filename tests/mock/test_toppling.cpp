@@ -53,11 +53,11 @@ Outcome drive_across(World& w, double speed, double end_x) {
 World line_of_three(const WorldParams& p, double phi_deg) {
     World w = make_world(p);
     const double phi = deg_to_rad(phi_deg);
-    REQUIRE_FALSE(w.set_pose(0, 0.75, 1.0, phi, -phi).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 0.2, 0.2, phi, -phi).has_value());
-    REQUIRE_FALSE(w.connect(1, 0, true).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 0.2, 1.8, phi, -phi).has_value());
-    REQUIRE_FALSE(w.connect(2, 1, true).has_value());
+    REQUIRE(w.set_pose(0, 0.75, 1.0, phi, -phi).ok());
+    REQUIRE(w.set_pose(1, 0.2, 0.2, phi, -phi).ok());
+    REQUIRE(w.connect(1, 0, true).ok());
+    REQUIRE(w.set_pose(2, 0.2, 1.8, phi, -phi).ok());
+    REQUIRE(w.connect(2, 1, true).ok());
     REQUIRE(w.robot(0).swarmbot_size == 3);
     return w;
 }
@@ -72,7 +72,7 @@ TEST_CASE("the lone tipping angle leaves room for a danger threshold above 10 de
 TEST_CASE("a lone s-bot crosses a 10 deg hill", "[mock][toppling]") {
     const WorldParams p = hill_world(10.0, 1);
     World w = make_world(p);
-    REQUIRE_FALSE(w.set_pose(0, 0.4, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 0.4, 1.0, 0.0, 0.0).ok());
     const Outcome o = drive_across(w, 0.15, hill_end(p));
     CHECK(o.crossed);
     CHECK_FALSE(o.toppled);
@@ -82,7 +82,7 @@ TEST_CASE("a lone s-bot crosses a 10 deg hill", "[mock][toppling]") {
 TEST_CASE("a lone s-bot topples on a 30 deg hill and stops for good", "[mock][toppling]") {
     const WorldParams p = hill_world(30.0, 1);
     World w = make_world(p);
-    REQUIRE_FALSE(w.set_pose(0, 0.4, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(0, 0.4, 1.0, 0.0, 0.0).ok());
     const Outcome o = drive_across(w, 0.15, hill_end(p));
     REQUIRE(o.toppled);
     const RobotView r = w.robot(0);
@@ -147,11 +147,11 @@ TEST_CASE("a swarm-bot lying across the crest is judged by the ground under each
     World w = make_world(p);
     const double c = p.start_zone.centre.x + p.hill.position;
     // Members at c + 0.12 (falling slope), c (on the crest) and c - 0.12 (rising slope).
-    REQUIRE_FALSE(w.set_pose(0, c + 0.12, 1.0, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.set_pose(1, 0.3, 0.3, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(1, 0, true).has_value());
-    REQUIRE_FALSE(w.set_pose(2, 0.3, 1.7, 0.0, 0.0).has_value());
-    REQUIRE_FALSE(w.connect(2, 1, true).has_value());
+    REQUIRE(w.set_pose(0, c + 0.12, 1.0, 0.0, 0.0).ok());
+    REQUIRE(w.set_pose(1, 0.3, 0.3, 0.0, 0.0).ok());
+    REQUIRE(w.connect(1, 0, true).ok());
+    REQUIRE(w.set_pose(2, 0.3, 1.7, 0.0, 0.0).ok());
+    REQUIRE(w.connect(2, 1, true).ok());
     CHECK(w.robot(2).x == Approx(c - 0.12));
     const ToppleCheck t = w.topple_check(0);
     CHECK(t.inclination < deg_to_rad(0.5));
@@ -159,7 +159,7 @@ TEST_CASE("a swarm-bot lying across the crest is judged by the ground under each
     w.step();
     CHECK(w.toppled_count() == 0);
     // A lone robot on either of those slopes topples.
-    REQUIRE_FALSE(w.set_pose(3, c + 0.12, 1.5, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(3, c + 0.12, 1.5, 0.0, 0.0).ok());
     CHECK(w.topple_check(3).topples);
     w.step();
     CHECK(w.robot(3).toppled);

@@ -30,18 +30,11 @@
 
 namespace swarmbot::mock {
 
-// Lists robot i among those the current collision pass moved (once).
-inline void note_moved(WorldState& w, std::uint32_t i) {
-    if (w.moved_mark[i] != 0) return;
-    w.moved_mark[i] = 1;
-    w.moved_now[w.moved_now_count++] = i;
-}
-
 inline void translate_body(WorldState& w, std::size_t b, Vec2 d) {
     for (std::uint32_t k = w.body_start[b]; k < w.body_start[b + 1]; ++k) {
         RobotState& r = w.robots[w.body_members[k]];
         r.position = r.position + d;
-        note_moved(w, w.body_members[k]);
+        w.collision.note_moved(w.body_members[k]);
     }
 }
 
@@ -135,24 +128,25 @@ inline double separate_pairs(WorldState& w) {
 // pushes, their order and the largest penetration are those of separate_pairs().
 inline double separate_pairs_after_moves(WorldState& w) {
     const SpatialGrid& g = w.contact_grid;
-    std::fill(w.visit.begin(), w.visit.end(), std::uint64_t{0});
+    CollisionScratch& s = w.collision;
+    std::fill(s.visit.begin(), s.visit.end(), std::uint64_t{0});
     auto mark_around = [&](std::uint32_t robot) {
         g.for_each_near(g.entries()[g.slot_of(robot)].position, [&](const GridEntry& e) {
             const std::size_t slot = g.position_of(e);
-            w.visit[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+            s.visit[slot >> 6] |= std::uint64_t{1} << (slot & 63);
         });
     };
-    for (std::size_t m = 0; m < w.moved_before_count; ++m) mark_around(w.moved_before[m]);
+    for (std::size_t m = 0; m < s.moved_before_count; ++m) mark_around(s.moved_before[m]);
     double worst = 0.0;
-    std::size_t marked = w.moved_now_count;  // robots moved by this pass whose cells are marked
-    for (std::size_t word = 0; word < w.visit.size(); ++word) {
-        while (w.visit[word] != 0) {
-            const std::uint64_t bits = w.visit[word];
+    std::size_t marked = s.moved_now_count;  // robots moved by this pass whose cells are marked
+    for (std::size_t word = 0; word < s.visit.size(); ++word) {
+        while (s.visit[word] != 0) {
+            const std::uint64_t bits = s.visit[word];
             const std::size_t bit = static_cast<std::size_t>(std::countr_zero(bits));
             worst = std::max(worst, separate_entry(w, word * 64 + bit));
-            for (; marked < w.moved_now_count; ++marked) mark_around(w.moved_now[marked]);
+            for (; marked < s.moved_now_count; ++marked) mark_around(s.moved_now[marked]);
             // Positions up to this one are behind: only later ones are still to visit.
-            w.visit[word] &= ~((std::uint64_t{2} << bit) - 1);
+            s.visit[word] &= ~((std::uint64_t{2} << bit) - 1);
         }
     }
     return worst;
@@ -190,30 +184,23 @@ inline double keep_inside_walls(WorldState& w) {
 // order does not matter. Returns the largest move (m).
 inline double keep_moved_inside_walls(WorldState& w) {
     double moved = 0.0;
-    auto check = [&w, &moved](std::uint32_t robot) {
+    CollisionScratch& s = w.collision;
+    auto check = [&w, &s, &moved](std::uint32_t robot) {
         const std::uint32_t b = w.body_of[robot];
-        if (w.body_mark[b] != 0) return;
-        w.body_mark[b] = 1;
+        if (s.body_mark[b] != 0) return;
+        s.body_mark[b] = 1;
         moved = std::max(moved, keep_body_inside_walls(w, b));
     };
-    for (std::size_t m = 0; m < w.moved_before_count; ++m) check(w.moved_before[m]);
-    for (std::size_t m = 0; m < w.moved_now_count; ++m) check(w.moved_now[m]);  // grows as bodies move
-    for (std::size_t m = 0; m < w.moved_before_count; ++m) w.body_mark[w.body_of[w.moved_before[m]]] = 0;
-    for (std::size_t m = 0; m < w.moved_now_count; ++m) w.body_mark[w.body_of[w.moved_now[m]]] = 0;
+    for (std::size_t m = 0; m < s.moved_before_count; ++m) check(s.moved_before[m]);
+    for (std::size_t m = 0; m < s.moved_now_count; ++m) check(s.moved_now[m]);  // grows as bodies move
+    for (std::size_t m = 0; m < s.moved_before_count; ++m) s.body_mark[w.body_of[s.moved_before[m]]] = 0;
+    for (std::size_t m = 0; m < s.moved_now_count; ++m) s.body_mark[w.body_of[s.moved_now[m]]] = 0;
     return moved;
-}
-
-// Forgets the robots the current pass moved after making them those of the previous pass.
-inline void start_collision_pass(WorldState& w) {
-    for (std::size_t m = 0; m < w.moved_now_count; ++m) w.moved_mark[w.moved_now[m]] = 0;
-    w.moved_now.swap(w.moved_before);
-    w.moved_before_count = w.moved_now_count;
-    w.moved_now_count = 0;
 }
 
 // Needs a current contact_grid.
 inline void resolve_collisions(WorldState& w) {
-    start_collision_pass(w);  // the first pass: every robot may have moved (move_bodies)
+    w.collision.start_pass();  // the first pass: every robot may have moved (move_bodies)
     for (int it = 0; it < w.params.sim.collision_iterations; ++it) {
         // A pass is done when no pair overlapped and no body had to be moved back inside the
         // walls: a body the motion took through a wall is moved back by the wall pass, after the
@@ -223,11 +210,11 @@ inline void resolve_collisions(WorldState& w) {
             worst = separate_pairs(w);
             worst = std::max(worst, keep_inside_walls(w));
         } else {
-            start_collision_pass(w);
+            w.collision.start_pass();
             // In a pile-up robots can be pushed further than the candidate margin over several
             // passes: refresh the grid entries before every pass after the first (those of the
             // robots the previous pass moved: the others are unchanged).
-            w.refresh_contact_grid(w.moved_before.data(), w.moved_before_count);
+            w.refresh_contact_grid(w.collision.moved_before.data(), w.collision.moved_before_count);
             worst = separate_pairs_after_moves(w);
             worst = std::max(worst, keep_moved_inside_walls(w));
         }

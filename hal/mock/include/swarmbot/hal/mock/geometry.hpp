@@ -5,36 +5,18 @@
 
 #include <cmath>
 
+#include "swarmbot/units.hpp"
+
 namespace swarmbot::mock {
 
-inline constexpr double pi_d = 3.14159265358979323846;
-inline constexpr double two_pi_d = 2.0 * pi_d;
+// pi and the angle wrap are the framework's (swarmbot/units.hpp), named here for the mock's users.
+using swarmbot::pi_d;
+using swarmbot::two_pi_d;
+using swarmbot::wrap_angle;
+using swarmbot::wrap_angle_as;
 
 constexpr double deg_to_rad(double deg) { return deg * (pi_d / 180.0); }
 constexpr double rad_to_deg(double rad) { return rad * (180.0 / pi_d); }
-
-// Angle wrapped to [-pi, pi).
-inline double wrap_angle(double a) {
-    if (a >= -pi_d && a < pi_d) return a;
-    // fmod(t, 2 pi) for t = a + pi. It is exact, so where the result is a single subtraction or
-    // t itself it is computed without the library call (one turn out is the common case: a
-    // difference of two wrapped angles): for t in [2 pi, 4 pi) t - 2 pi is exact (Sterbenz), for
-    // t in (-2 pi, 0) fmod returns t.
-    const double t = a + pi_d;
-    double w;
-    if (t >= two_pi_d && t < 2.0 * two_pi_d) w = t - two_pi_d;
-    else if (t < 0.0 && t > -two_pi_d) w = t;
-    else w = std::fmod(t, two_pi_d);
-    if (w < 0.0) w += two_pi_d;
-    w -= pi_d;
-    return w >= pi_d ? -pi_d : w;
-}
-
-inline float wrap_angle_f(double a) {
-    float w = static_cast<float>(wrap_angle(a));
-    // Rounding to float can land exactly on +pi; keep the half-open range.
-    return w >= 3.14159265358979323846f ? -3.14159265358979323846f : w;
-}
 
 struct Vec2 {
     double x = 0.0;

@@ -87,7 +87,7 @@ public:
         snapshot.right_track_speed = r.measured_right;
         snapshot.age.fill(0.0f);
         if (resolution_ == Resolution::boards) resolution::quantise_sensors(snapshot);
-        w.absorb_poses_through(index_);  // the trajectory hash, a robot at a time (world_state.hpp)
+        w.pose_hash.absorb_through(index_);  // the trajectory hash, a robot at a time (world_pose_hash.hpp)
         return remember(HalStatus::good());
     }
 

@@ -10,7 +10,7 @@
 //   2. sim.substeps times: bodies move (swarmbot.hpp), then collisions are resolved
 //      (collisions.hpp);
 //   3. every robot's quantised pose is kept for the trajectory hash (absorbed in robot order
-//      by the next MockHAL reads, the next step or trajectory_hash(): see world_state.hpp);
+//      by the next MockHAL reads, the next step or trajectory_hash(): see world_pose_hash.hpp);
 //   4. the tick counter advances and toppling is evaluated (toppling.hpp), which changes no
 //      pose.
 // step() does not allocate, visits robots in index order, and is deterministic bit for bit.
@@ -22,7 +22,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -62,8 +61,21 @@ struct RobotView {
     bool frozen = false;              // faults.frozen_robot
 };
 
-// Result of a test-setup hook: nullopt on success.
-using HookResult = std::optional<WorldError>;
+// What a test-setup hook returns: ok, or the error that refused it (the world is then unchanged).
+// It has no conversion to bool, so a caller says which it tests: `if (w.set_pose(...).failed())`.
+class [[nodiscard]] HookResult {
+public:
+    HookResult() = default;  // ok
+    HookResult(WorldError e) : error_(e), failed_(true) {}  // implicit: a hook returns WorldError{...}
+    bool ok() const { return !failed_; }
+    bool failed() const { return failed_; }
+    // The reason it failed (valid when failed()).
+    const WorldError& error() const { return error_; }
+
+private:
+    WorldError error_{"", ""};
+    bool failed_ = false;
+};
 
 class WorldResult;
 
@@ -92,18 +104,16 @@ public:
             w.rebuild_contact_grid();
             resolve_collisions(w);
         }
-        // The headings' unit vectors (WorldState::refresh_directions()) and every robot's
-        // quantised pose for the trajectory hash, which absorbs them later, in robot order
-        // (WorldState::absorb_poses_through()). Poses are not changed by the grid rebuild or
-        // toppling, so they are taken before them.
-        w.absorb_poses_through(w.size());  // what the previous step left, before this step's
+        // The headings' unit vectors (WorldState::refresh_directions()) and every robot's pose
+        // for the trajectory hash, which absorbs them later, in robot order (world_pose_hash.hpp).
+        // Poses are not changed by the grid rebuild or toppling, so they are taken before them.
+        w.pose_hash.absorb_all();  // what the previous step left, before this step's
         for (std::size_t i = 0; i < w.size(); ++i) {
             RobotState& r = w.robots[i];
             r.heading_dir = unit(r.heading);
-            w.pending_pose[i] = {quantise(r.position.x, hash_position_step), quantise(r.position.y, hash_position_step),
-                                 quantise(r.heading, hash_angle_step), quantise(r.track_angle, hash_angle_step)};
+            w.pose_hash.record(i, r.position.x, r.position.y, r.heading, r.track_angle);
         }
-        w.pending_from = 0;
+        w.pose_hash.pend_recorded();
         w.rebuild_grid();
         ++w.tick;
         apply_toppling(w);
@@ -112,10 +122,7 @@ public:
     std::uint64_t tick() const { return s_->tick; }
     // Seconds since the start (seconds_of the tick count).
     double time() const { return seconds_of(s_->tick); }
-    std::uint64_t trajectory_hash() const {
-        s_->absorb_poses_through(s_->size());
-        return s_->hash.value();
-    }
+    std::uint64_t trajectory_hash() const { return s_->pose_hash.value(); }
 
     RobotView robot(std::size_t i) const {
         const WorldState& w = *s_;
@@ -205,7 +212,7 @@ public:
         rs.track_angle = wrap_angle(turret_angle);
         rs.heading_dir = unit(rs.heading);
         w.grid_dirty = true;
-        return std::nullopt;
+        return {};
     }
 
     // Turn robot i's tracks relative to its turret (allowed in a swarm-bot: the turret stays).
@@ -214,7 +221,7 @@ public:
         if (i >= w.size()) return WorldError{"robot", "no robot with this index"};
         if (!std::isfinite(turret_angle)) return WorldError{"turret_angle", "must be finite"};
         w.robots[i].track_angle = wrap_angle(turret_angle);
-        return std::nullopt;
+        return {};
     }
 
     // Connect robot a's gripper to robot b's ring. Refused when b grips a (no mutual grips,
@@ -245,7 +252,7 @@ public:
         ra.aperture = w.params.sbot.aperture_gripped;
         rebuild_bodies(w);
         w.grid_dirty = true;  // entries carry body ids
-        return std::nullopt;
+        return {};
     }
 
     // Release robot a's grip (as if its gripper were opened).
@@ -259,7 +266,7 @@ public:
         ra.aperture = w.params.sbot.aperture_open;
         rebuild_bodies(w);
         w.grid_dirty = true;
-        return std::nullopt;
+        return {};
     }
 
 private:
@@ -311,13 +318,8 @@ inline WorldResult World::create(const WorldParams& params) {
     w.body_start.assign(n + 1, 0);
     w.body_members.assign(n, 0);
     w.scratch.assign(n + 1, 0);
-    w.pending_pose.assign(n, {});
-    w.pending_from = n;
-    w.moved_now.assign(n, 0);
-    w.moved_before.assign(n, 0);
-    w.moved_mark.assign(n, 0);
-    w.body_mark.assign(n, 0);
-    w.visit.assign((n + 63) / 64, 0);
+    w.pose_hash.resize(n);
+    w.collision.resize(n);
     for (RobotState& r : w.robots) r.aperture = sb.aperture_open;
 
     // Placement on a lattice of pitch 2 radius + clearance.

@@ -20,15 +20,16 @@
 #include "swarmbot/hal/mock/parameters.hpp"
 #include "swarmbot/hal/mock/spatial_grid.hpp"
 #include "swarmbot/hal/mock/terrain.hpp"
-#include "swarmbot/hal/mock/trajectory_hash.hpp"
+#include "swarmbot/hal/mock/world_collision_scratch.hpp"
+#include "swarmbot/hal/mock/world_pose_hash.hpp"
 
 namespace swarmbot::mock {
 
-inline constexpr double control_period = 0.1;  // s, the s-bot's 10 Hz control step (docs/sbot.md)
-inline constexpr double control_rate = 10.0;   // Hz, 1 / control_period
-// The time at the end of tick `ticks`, in seconds: ticks / 10, correctly rounded (2.3 at tick 23,
-// where ticks * 0.1 gives 2.3000000000000003). World::time() and the record checks use it.
-constexpr double seconds_of(std::uint64_t ticks) { return static_cast<double>(ticks) / control_rate; }
+// The s-bot's 10 Hz control step (swarmbot/units.hpp). World::time() and the record checks
+// convert ticks to seconds with seconds_of.
+using swarmbot::control_period;
+using swarmbot::control_rate;
+using swarmbot::seconds_of;
 inline constexpr double gravity = 9.81;        // m/s^2
 
 // Where a gripper's jaws are moving: they take time to close and to open (sbot.gripper_jaw_speed).
@@ -72,30 +73,10 @@ struct WorldState {
     // LED positions (world frame) of grid entry k (grid order), refreshed by rebuild_grid().
     std::vector<std::array<Vec2, led_count>> led_positions;
     bool grid_dirty = true;  // robots were moved outside step() (test hooks)
-    // Scratch of the collision passes (collisions.hpp): the robots the current pass and the
-    // previous one moved (each listed once; moved_mark flags those of the current pass), a flag
-    // per body, and one bit per contact-grid position to visit. Sized by World::create.
-    std::vector<std::uint32_t> moved_now, moved_before;
-    std::size_t moved_now_count = 0, moved_before_count = 0;
-    std::vector<std::uint8_t> moved_mark, body_mark;
-    std::vector<std::uint64_t> visit;
+    CollisionScratch collision{};  // scratch of the collision passes (collisions.hpp)
     std::uint64_t tick = 0;
     Random rng{};  // world events (placement, gripper failures)
-    // The trajectory hash (World::trajectory_hash()) and the quantised poses (x, y, heading,
-    // track angle) of the last step that it has not absorbed yet: robots [pending_from, size()).
-    // FNV-1a is a serial chain of 32 multiplies per robot; absorbed all at once at the end of a
-    // step it is most of the loop's time, absorbed robot by robot as each robot is read
-    // (MockHAL::read) it overlaps the sensors' work. Always absorbed in robot order, so the value
-    // does not depend on when or in which order robots read.
-    Fnv1a hash{};
-    std::vector<std::array<std::int64_t, 4>> pending_pose;
-    std::size_t pending_from = 0;
-    // Absorbs the pending poses of robots up to and including `last` (all with size()).
-    void absorb_poses_through(std::size_t last) {
-        const std::size_t end = last < pending_pose.size() ? last + 1 : pending_pose.size();
-        for (; pending_from < end; ++pending_from)
-            for (std::int64_t v : pending_pose[pending_from]) hash.add_signed(v);
-    }
+    PoseHash pose_hash{};  // the trajectory hash, fed a step late robot by robot (world_pose_hash.hpp)
 
     // Unit vectors of the sensor and LED bearings in the turret frame (precomputed).
     std::array<Vec2, proximity_sensor_count> proximity_dirs{};

@@ -82,14 +82,10 @@ inline Classified classify(const Frame& f) {
 }
 
 // ---- small helpers ------------------------------------------------------------------------------
-// Wraps an angle to [-pi, pi) (swarmbot/signal_resolution.hpp: the mock wraps the same way).
-inline float wrap_angle(float a) { return resolution::wrap_angle(a); }
-
-// A decoded bearing may be the +pi end of a range wider than pi: fold it back into [-pi, pi).
-inline float decoded_bearing(double v) {
-    float f = static_cast<float>(v);
-    return f >= pi ? f - 2.0f * pi : f;
-}
+// Angles are wrapped before encoding and decoded bearings folded back into [-pi, pi) as the
+// mock quantises them (swarmbot/signal_resolution.hpp: board_angle, decoded_bearing).
+inline float wrap_angle(float a) { return resolution::board_angle(a); }
+using resolution::decoded_bearing;
 
 // Every physical signal is packed with the scaling of the quantity it carries, the one the mock
 // quantises its readings and commands with: the values a controller sees over CAN are those it
