@@ -31,8 +31,8 @@ namespace swarmbot::mock {
 inline constexpr std::size_t camera_neighbour_capacity = 128;  // about 84 fit
 
 // Whether the segment from o to o + d passes through the disc of radius r at q (touching does
-// not count). Division-free. camera_reading() applies the same test inline, to the candidates
-// that may_occlude() leaves.
+// not count). Division-free. mark_hidden() applies the same test inline, to the candidates
+// that possible_occluders() leaves.
 inline bool segment_hits_disc(Vec2 o, Vec2 d, Vec2 q, double r) {
     const Vec2 oq = q - o;
     const double r2 = r * r * (1.0 - 1e-9);
