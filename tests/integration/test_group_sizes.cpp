@@ -95,16 +95,16 @@ ChainRun run_chain(std::size_t n, std::size_t lead, bool tail_first) {
     // unless tail_first reverses the line.
     const double step = tail_first ? -pitch : pitch;
     const double x0 = tail_first ? 0.15 + static_cast<double>(n - 1 - lead) * pitch : 1.0 - static_cast<double>(n - 1 - lead) * pitch;
-    REQUIRE_FALSE(w.set_pose(lead, x0, 1.0, 0.0, 0.0).has_value());
+    REQUIRE(w.set_pose(lead, x0, 1.0, 0.0, 0.0).ok());
     for (std::size_t k = lead; k-- > 0;) {  // behind the lead: each grips the next one towards it
         const double heading = step > 0 ? 0.0 : 3.14159265358979;
-        REQUIRE_FALSE(w.set_pose(k, x0 + (static_cast<double>(k) - static_cast<double>(lead)) * step, 1.0, heading, 0.0).has_value());
-        REQUIRE_FALSE(w.connect(k, k + 1, true).has_value());
+        REQUIRE(w.set_pose(k, x0 + (static_cast<double>(k) - static_cast<double>(lead)) * step, 1.0, heading, 0.0).ok());
+        REQUIRE(w.connect(k, k + 1, true).ok());
     }
     for (std::size_t k = lead + 1; k < n; ++k) {  // beyond the lead, facing back towards it
         const double heading = step > 0 ? 3.14159265358979 : 0.0;
-        REQUIRE_FALSE(w.set_pose(k, x0 + (static_cast<double>(k) - static_cast<double>(lead)) * step, 1.0, heading, 0.0).has_value());
-        REQUIRE_FALSE(w.connect(k, k - 1, true).has_value());
+        REQUIRE(w.set_pose(k, x0 + (static_cast<double>(k) - static_cast<double>(lead)) * step, 1.0, heading, 0.0).ok());
+        REQUIRE(w.connect(k, k - 1, true).ok());
     }
     std::vector<std::unique_ptr<C>> ctl;
     for (std::size_t i = 0; i < n; ++i) {
