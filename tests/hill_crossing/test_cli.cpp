@@ -65,7 +65,7 @@ TEST_CASE("a scenario flag runs that one scenario for the chosen strategy") {
     for (std::size_t i = 0; i < specs.size(); ++i) CHECK(specs[i].seed == 100 + i);
 }
 
-TEST_CASE("--robots-sweep runs the scenarios once per group size, size by size") {
+TEST_CASE("a robots sweep (--robots-sweep) runs the scenarios once per group size, size by size") {
     const Cli all = parse_ok({"--robots-sweep", "3,4,5,6,8,10"});
     REQUIRE(all.config.scenarios.size() == 6 * 4);  // the default matrix per size
     for (std::size_t i = 0; i < all.config.scenarios.size(); ++i) {

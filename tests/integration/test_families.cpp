@@ -103,7 +103,7 @@ Settings with_world(void (*change)(mock::WorldParams&)) {
 
 std::vector<Exercise> exercises() {
     const Scenario steep{30.0, 0.0, 3, 300.0, 0.0}, oblique{30.0, 60.0, 3, 300.0, 0.0}, ten{10.0, 0.0, 3, 300.0, 0.0};
-    const Scenario alone{0.0, 0.0, 1, 300.0, 0.0}, crowd{30.0, 40.0, 10, 300.0, 0.0};
+    const Scenario alone{0.0, 0.0, 1, 300.0, 0.0}, crowd{30.0, 40.0, 10, 300.0, 0.0}, six{30.0, 0.0, 6, 300.0, 0.0};
     const Settings noisy = with_world([](mock::WorldParams& w) { w.faults.accelerometer_noise_deg = 5.0; });
     const Settings slow_jaws = with_world([](mock::WorldParams& w) { w.sbot.gripper_jaw_speed = 0.7; });
     const Settings misses = with_world([](mock::WorldParams& w) { w.faults.camera_miss_probability = 0.3; });
@@ -123,6 +123,7 @@ std::vector<Exercise> exercises() {
             case Refinement::near_go_signal: e.settings = misses; break;
             case Refinement::lonely_seed: e.strategy = StrategyId::preemptive, e.scenario = alone; break;
             case Refinement::blocked_approach: e.scenario = crowd; break;
+            case Refinement::lone_seed_rejoins: e.scenario = six; break;  // competing_seed_window leaves few lone seeds in 3
             default: break;
         }
         out.push_back(e);

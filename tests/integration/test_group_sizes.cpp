@@ -28,7 +28,7 @@ double beyond_far_foot(const mock::WorldParams& w, double x, double y) {
 
 }  // namespace
 
-TEST_CASE("the target zone holds a line of the whole group; three s-bots keep the 0.3 m zone") {
+TEST_CASE("the target zone holds a line of the whole group, and three s-bots keep the 0.3 m zone") {
     const mock::WorldParams base{};
     const double pitch = 2.0 * base.sbot.radius + base.sbot.grip_gap;
     CHECK(group_target_zone_radius(base, 3) == base.target_zone_radius);

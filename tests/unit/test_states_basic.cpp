@@ -285,9 +285,29 @@ TEST_CASE("Assembly Seed: red appearing after the competing-seed window is an as
     const int window = static_cast<int>(std::lround(h.params.competing_seed_window / h.params.control_period));
     h.step(window);
     see(h.percepts.red, 0.3f, 0.07f);  // the neighbour gripped this seed and turned red
+    h.percepts.attached_count = 1;      // its red touches this seed's ring
     h.step(5);
     CHECK(h.in<AssemblySeed<B>>());
     CHECK(h.all_leds(Colour::red));
+}
+
+TEST_CASE("Assembly Seed: within 3 s, red that does not touch a seed nobody grips is another swarm-bot: -> Aggregate") {
+    StateHarness<B> h;
+    h.start_in<AssemblySeed<B>>();
+    h.percepts = light_ahead();
+    h.step(20);                        // 2 s, past the competing-seed window
+    see(h.percepts.red, 0.3f, 0.25f);  // an assembled s-bot of another swarm-bot
+    h.step();
+    CHECK(h.in<Aggregate<B>>());
+    // The same red once an s-bot has gripped this seed: its own swarm-bot's.
+    StateHarness<B> gripped;
+    gripped.start_in<AssemblySeed<B>>();
+    gripped.percepts = light_ahead();
+    gripped.step(20);
+    gripped.memory.invitation.gripped_by_another = true;
+    see(gripped.percepts.red, 0.3f, 0.25f);
+    gripped.step();
+    CHECK(gripped.in<AssemblySeed<B>>());
 }
 
 TEST_CASE("Assembly Seed: red seen only after the timeout does not revert (it is an assembling s-bot's)") {

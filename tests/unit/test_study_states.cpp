@@ -67,11 +67,12 @@ TEST_CASE("study Assembly Seed: 'If a red object is detected within 3 s of state
     study.step(20);  // 2 s, nothing seen
     refined.step(20);
     see(study.percepts.red, 0.0f, 0.2f);
+    study.percepts.attached_count = 1;  // red touching the seed: an s-bot that gripped it
     refined.percepts = study.percepts;
     study.step();
     refined.step();
     CHECK(study.in<Aggregate<B>>());
-    CHECK(refined.in<AssemblySeed<strategies::Basic>>());  // competing_seed_window: 0.3 s only
+    CHECK(refined.in<AssemblySeed<strategies::Basic>>());  // competing_seed_window: 0.3 s only for touching red
     StateHarness<B> later;
     later.start_in<AssemblySeed<B>>();
     later.step(31);  // ticks 0..30: the 3 s pass on the 31st
