@@ -151,7 +151,9 @@ std::vector<Frame> make_frames(const Options& o, Seen& seen, Random& rng, std::s
             seen.recent.pop_front();
         }
     } else if (o.mode == "status-burst") {
-        if (!seen.have_tick) return out;
+        // Ticks 1..20 before the newest are the run's own past ticks only from tick 20 on
+        // (earlier they would wrap round to ticks the run never had).
+        if (!seen.have_tick || seen.tick < 20) return out;
         for (std::size_t i = 0; i < n; ++i) {
             const auto d = static_cast<Device>(rng.below(board_count));
             out.push_back(encode_status(d, static_cast<std::uint16_t>(seen.tick - 1 - rng.below(20)), BoardStatus{}));
