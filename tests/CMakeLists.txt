@@ -22,7 +22,7 @@ function(swarmbot_catch_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests PROPERTIES LABELS ${arg_LABEL})
 endfunction()
 
-foreach(dir IN ITEMS unit headers firmware mock socketcan experiment integration evolution programs hill_crossing fault_sweep package cross bench hil fuzz sanitizers docs cluster)
+foreach(dir IN ITEMS unit headers firmware mock socketcan experiment integration evolution programs hill_crossing fault_sweep package cross bench hil fuzz sanitizers docs cluster extending)
   # Backend tests only when that backend is built.
   if(dir STREQUAL "mock" AND NOT TARGET swarmbot_hal_mock)
     continue()

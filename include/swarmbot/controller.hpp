@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "swarmbot/hal.hpp"
+#include "swarmbot/parameter_table.hpp"
 #include "swarmbot/parameters.hpp"
 #include "swarmbot/perception.hpp"
 #include "swarmbot/random.hpp"
@@ -87,6 +88,13 @@ public:
     const Memory& memory() const { return memory_; }
     Memory& memory() { return memory_; }
     const Parameters& parameters() const { return params_; }
+    // Replace the parameters between ticks (the next tick uses them): nullptr when every value
+    // lies in its parameter-table range, else the first row that does not, and nothing changes.
+    const ParameterRow<Parameters>* set_parameters(const Parameters& p) {
+        const ParameterRow<Parameters>* bad = invalid_parameter(p);
+        if (bad == nullptr) params_ = p;
+        return bad;
+    }
     std::uint64_t ticks() const { return tick_; }
     bool safe_stopped() const { return machine_.in_fault(); }
 

@@ -34,6 +34,7 @@
 #include "swarmbot/states/safe_stop.hpp"
 #include "swarmbot/states/self_assemble.hpp"
 #include "swarmbot/states/wait.hpp"
+#include "swarmbot/strategy_set.hpp"
 
 namespace swarmbot {
 
@@ -45,9 +46,6 @@ struct tree_of<hsm::type_list<Nodes...>> {
     using type = hsm::tree<Nodes...>;
 };
 }  // namespace detail
-
-enum class Family : std::uint8_t { study, refined };
-constexpr const char* family_name(Family f) { return f == Family::study ? "study" : "refined"; }
 
 // Figure 2's states up to Wait; a configuration appends what follows Wait.
 template <class X>
@@ -167,19 +165,11 @@ struct Coordination : SelfAssemblyStrategy<Coordination, IndependentPhototaxis, 
 
 }  // namespace strategies
 
-namespace detail {
-constexpr bool same_name(const char* a, const char* b) {
-    while (*a != '\0' && *a == *b) {
-        ++a;
-        ++b;
-    }
-    return *a == '\0' && *b == '\0';
-}
-template <class... S, class F>
-bool dispatch_by_name(const char* name, F& f) {
-    return ((same_name(name, S::name) ? (f.template operator()<S>(), true) : false) || ...);
-}
-}  // namespace detail
+// The library's strategies: one set per family.
+using StudyStrategies = StrategySet<strategies::study::Independent, strategies::study::Basic, strategies::study::Preemptive,
+                                    strategies::study::Coordination>;
+using RefinedStrategies =
+    StrategySet<strategies::Independent, strategies::Basic, strategies::Preemptive, strategies::Coordination>;
 
 // Call f.template operator()<Strategy>() for the strategy of `family` named `name`
 // ("independent", "basic", "preemptive", "coordination"); returns false, calling nothing, if it is
@@ -187,12 +177,7 @@ bool dispatch_by_name(const char* name, F& f) {
 template <class F>
 bool with_strategy(Family family, const char* name, F&& f) {
     if (name == nullptr) return false;
-    if (family == Family::study) {
-        return detail::dispatch_by_name<strategies::study::Independent, strategies::study::Basic, strategies::study::Preemptive,
-                                        strategies::study::Coordination>(name, f);
-    }
-    return detail::dispatch_by_name<strategies::Independent, strategies::Basic, strategies::Preemptive,
-                                    strategies::Coordination>(name, f);
+    return family == Family::study ? StudyStrategies::with(name, f) : RefinedStrategies::with(name, f);
 }
 // The refined family's strategy named `name`.
 template <class F>

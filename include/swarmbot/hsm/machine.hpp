@@ -12,6 +12,11 @@
 //       void exit(Ctx& ctx);                                           // optional
 //   };
 //
+// A state may stand in for another: `struct Careful : Heating { using replaces = Heating; ... };`
+// in a tree that has Careful where Heating was (hsm/edit.hpp's replace_t) receives every
+// transition, query and state<Heating>() addressed to Heating, so a variant needs no copy of the
+// states that lead to it.
+//
 // Inside enter/update a state requests a transition with `ctl.template transit<Idle>()`.
 // Two compile-time checks guard every request: the target must be a state of this machine,
 // and it must be listed in the requesting state's `transitions`, so the printed diagram
@@ -83,6 +88,23 @@ template <class S>
 using declared_transitions_t = typename detail::declared_transitions<S>::type;
 
 namespace detail {
+template <class S, class T>
+concept replaces = requires { typename S::replaces; } && std::is_same_v<typename S::replaces, T>;
+template <class T, class List>
+struct stand_in {
+    using type = T;
+};
+template <class T, class S, class... Ss>
+struct stand_in<T, type_list<S, Ss...>> {
+    using type = std::conditional_t<replaces<S, T>, S, typename stand_in<T, type_list<Ss...>>::type>;
+};
+}  // namespace detail
+
+// The state of `States` that stands in for T: the one declaring `using replaces = T;`, else T.
+template <class T, class States>
+using stand_in_t = typename detail::stand_in<T, States>::type;
+
+namespace detail {
 template <class T>
 struct edge_target {
     using type = T;
@@ -118,10 +140,14 @@ public:
     static constexpr std::size_t state_count = info::size;
     static constexpr std::size_t max_transition_chain = 8;
 
+    // A state that declares `using replaces = T;` stands in for T: requests, queries and
+    // state<T>() addressed to T reach it (hsm/edit.hpp's replace_t puts it in T's place).
     template <class S>
-    static constexpr bool contains = contains_v<S, states>;
+    using resolved = stand_in_t<S, states>;
     template <class S>
-    static constexpr StateId id_of = static_cast<StateId>(index_of_v<S, states>);
+    static constexpr bool contains = contains_v<resolved<S>, states>;
+    template <class S>
+    static constexpr StateId id_of = static_cast<StateId>(index_of_v<resolved<S>, states>);
 
     static constexpr bool has_fault = !std::is_same_v<Fault, no_fault>;
 
@@ -226,12 +252,12 @@ public:
 
     // The state objects (their data), e.g. for memory shared across states or for tests.
     template <class S>
-    S& state() {
-        return std::get<index_of_v<S, states>>(objects_);
+    resolved<S>& state() {
+        return std::get<id_of<S>>(objects_);
     }
     template <class S>
-    const S& state() const {
-        return std::get<index_of_v<S, states>>(objects_);
+    const resolved<S>& state() const {
+        return std::get<id_of<S>>(objects_);
     }
 
     void set_recorder(Recorder* r) { recorder_ = r; }

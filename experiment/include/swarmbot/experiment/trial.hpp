@@ -16,6 +16,7 @@
 #include "swarmbot/experiment/scenario.hpp"
 #include "swarmbot/experiment/validity.hpp"
 #include "swarmbot/hal/mock/mock.hpp"
+#include "swarmbot/parameter_table.hpp"
 
 namespace swarmbot::experiment {
 
@@ -185,20 +186,29 @@ protected:
 // parameter that no scenario flag names (bench_model_parameter's gripper jaw speeds). Empty: none.
 using WorldAdjustment = std::function<void(mock::WorldParams&)>;
 
-// What a run sets beyond its trial specs: the controller's parameters (every robot's) and the
-// mock's parameters that world_params() starts from (parameter tables, --set, --params).
+// Changes the controller parameters of one robot of a trial (robot index, robot count) after
+// they were copied from Settings::controller. Empty: every robot runs Settings::controller.
+using RobotParameters = std::function<void(std::size_t robot, std::size_t robots, Parameters&)>;
+
+// What a run sets beyond its trial specs: the controller's parameters (every robot's, unless
+// per_robot changes them) and the mock's parameters that world_params() starts from (parameter
+// tables, --set, --params).
 struct Settings {
     Parameters controller{};
     mock::WorldParams world{};
+    RobotParameters per_robot{};
     Settings() = default;
     Settings(const Parameters& p) : controller(p) {}  // NOLINT(google-explicit-constructor): a Parameters is a Settings
 };
 
-namespace detail {
-template <class Strategy>
-TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Settings& settings, TrialObserver* observer,
-                           const WorldAdjustment& adjust) {
-    const Parameters& params = settings.controller;
+// Run one trial of the strategy configuration Strategy (a library strategy or a user's): the
+// spec gives the scenario and the seed, and labels the record (spec.strategy, spec.controller);
+// the controller parameters are settings.controller (their refinements as given), changed per
+// robot by settings.per_robot. A robot's parameters outside the parameter table's ranges make
+// the record invalid, its error naming the parameter. Deterministic, as run_trial(spec).
+template <StrategyConfiguration Strategy>
+TrialRecord run_trial(const TrialSpec& spec, ReplayLog* replay = nullptr, const Settings& settings = Settings{},
+                      TrialObserver* observer = nullptr, const WorldAdjustment& adjust = {}) {
     mock::WorldParams wp = world_params(spec.scenario, spec.seed, settings.world);
     if (adjust) adjust(wp);
     auto created = mock::World::create(wp);
@@ -210,6 +220,11 @@ TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Setti
     std::vector<std::unique_ptr<C>> controllers;
     controllers.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
+        Parameters params = settings.controller;
+        if (settings.per_robot) {
+            settings.per_robot(i, n, params);
+            if (const auto* bad = invalid_parameter(params)) return TrialTracker::invalid(spec, bad->name);
+        }
         world.hal(i).set_resolution(mock::MockHAL::Resolution::boards);  // what the boards deliver over CAN
         controllers.push_back(std::make_unique<C>(world.hal(i), controller_seed(spec.seed, i), params));
         controllers.back()->start();
@@ -247,7 +262,6 @@ TrialRecord run_trial_with(const TrialSpec& spec, ReplayLog* replay, const Setti
     for (auto& c : controllers) retreat_cycles = std::max(retreat_cycles, c->memory().retreat_cycles);
     return tracker.finish(world, retreat_cycles);
 }
-}  // namespace detail
 
 // Run one trial of spec.controller's family with spec.controller's refinements (params'
 // refinements are replaced by them). Deterministic: the same spec gives the same record, bit for
@@ -258,7 +272,7 @@ inline TrialRecord run_trial(const TrialSpec& spec, ReplayLog* replay = nullptr,
     p.controller.refinements = spec.controller.effective(spec.strategy);
     TrialRecord record;
     with_strategy(spec.controller.family, strategy_name(spec.strategy),
-                  [&]<class S>() { record = detail::run_trial_with<S>(spec, replay, p, observer, adjust); });
+                  [&]<class S>() { record = run_trial<S>(spec, replay, p, observer, adjust); });
     return record;
 }
 

@@ -5,6 +5,7 @@
 // (Not for the control loop: it builds a std::string.)
 
 #include <cstdio>
+#include <span>
 #include <string>
 
 #include "swarmbot/hal/socketcan/protocol.hpp"
@@ -41,7 +42,9 @@ void cat(std::string& d, const Parts&... parts) {
     (d.append(std::string_view(parts)), ...);
 }
 
-inline std::string write_dbc() {
+// The DBC of a message table: the s-bot's own (sbot.dbc) by default, or a user's table that
+// extends it (docs/extending.md).
+inline std::string write_dbc(std::span<const MessageSpec> table = messages) {
     using detail::dbc_number;
     using detail::dbc_quoted;
     using std::to_string;
@@ -51,7 +54,7 @@ inline std::string write_dbc() {
     cat(d, "BS_:\n\n", "BU_:");
     for (auto n : node_names) cat(d, " ", n);
     cat(d, "\n\n");
-    for (const auto& m : messages) {
+    for (const auto& m : table) {
         cat(d, "BO_ ", to_string(m.id), " ", m.name, ": ", to_string(m.dlc), " ", node_names[static_cast<std::size_t>(m.sender)], "\n");
         for (const auto& s : m.signals) {
             cat(d, " SG_ ", s.name, " : ", to_string(s.start), "|", to_string(s.length), "@1", s.is_signed ? "-" : "+", " (",
@@ -63,7 +66,7 @@ inline std::string write_dbc() {
     cat(d, "CM_ \"The s-bot's internal CAN bus: classic CAN 2.0A, 1 Mbit/s, one bus per robot. Generated from "
            "hal/socketcan/include/swarmbot/hal/socketcan/protocol.hpp; do not edit by hand.\";\n");
     for (std::size_t n = 0; n < node_count; ++n) cat(d, "CM_ BU_ ", node_names[n], " ", dbc_quoted(node_comments[n]), ";\n");
-    for (const auto& m : messages) {
+    for (const auto& m : table) {
         cat(d, "CM_ BO_ ", to_string(m.id), " ", dbc_quoted(m.comment), ";\n");
         for (const auto& s : m.signals) cat(d, "CM_ SG_ ", to_string(m.id), " ", s.name, " ", dbc_quoted(s.comment), ";\n");
     }
@@ -75,8 +78,8 @@ inline std::string write_dbc() {
     cat(d, "BA_DEF_DEF_  \"GenMsgCycleTime\" 0;\n");
     cat(d, "BA_ \"BusType\" \"CAN\";\n");
     cat(d, "BA_ \"Baudrate\" 1000000;\n");
-    for (const auto& m : messages) cat(d, "BA_ \"GenMsgCycleTime\" BO_ ", to_string(m.id), " ", to_string(m.cycle_ms), ";\n");
-    for (const auto& m : messages) {
+    for (const auto& m : table) cat(d, "BA_ \"GenMsgCycleTime\" BO_ ", to_string(m.id), " ", to_string(m.cycle_ms), ";\n");
+    for (const auto& m : table) {
         for (const auto& s : m.signals) {
             if (s.values.empty()) continue;
             cat(d, "VAL_ ", to_string(m.id), " ", s.name);

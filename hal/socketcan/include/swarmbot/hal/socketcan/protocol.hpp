@@ -312,6 +312,17 @@ inline constexpr std::array<MessageSpec, message_count> messages{{
 
 constexpr const MessageSpec& spec(Msg m) { return messages[static_cast<std::size_t>(m)]; }
 
+// The table `base` with the messages `extra` merged in, in identifier order: a user's protocol
+// that extends the s-bot's (docs/extending.md); table_is_consistent() checks the result.
+template <std::size_t N, std::size_t M>
+constexpr std::array<MessageSpec, N + M> extend_table(const std::array<MessageSpec, N>& base,
+                                                      const std::array<MessageSpec, M>& extra) {
+    std::array<MessageSpec, N + M> out{};
+    std::size_t i = 0, j = 0;
+    for (MessageSpec& m : out) m = (j == M || (i < N && base[i].id < extra[j].id)) ? base[i++] : extra[j++];
+    return out;
+}
+
 // Index of the message with identifier `id`, or message_count when unknown.
 constexpr std::size_t message_index(std::uint32_t id) {
     for (std::size_t i = 0; i < messages.size(); ++i)

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <span>
 
 #include "swarmbot/hal/socketcan/frame.hpp"
 #include "swarmbot/hal/socketcan/protocol.hpp"
@@ -63,14 +64,18 @@ constexpr bool signal_fits(const MessageSpec& m, const SignalSpec& s) {
     const std::int64_t hi = s.is_signed ? (std::int64_t{1} << (s.length - 1)) - 1 : (std::int64_t{1} << s.length) - 1;
     return raw_min(s) >= lo && raw_max(s) <= hi && raw_min(s) <= raw_max(s);
 }
-constexpr bool table_is_consistent() {
-    for (std::size_t i = 0; i < messages.size(); ++i) {
-        const auto& m = messages[i];
+}  // namespace detail
+// Whether a message table can be encoded: identifiers 11-bit, sorted and unique; every signal
+// within its frame and its bit width, no two overlapping. A user's table (docs/extending.md) is
+// checked the same way.
+constexpr bool table_is_consistent(std::span<const MessageSpec> table = messages) {
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const auto& m = table[i];
         if (m.id > 0x7FF || m.dlc > max_frame_len) return false;
-        if (i > 0 && !(messages[i - 1].id < m.id)) return false;  // sorted, unique
+        if (i > 0 && !(table[i - 1].id < m.id)) return false;  // sorted, unique
         std::uint64_t used = 0;
         for (const auto& s : m.signals) {
-            if (!signal_fits(m, s)) return false;
+            if (!detail::signal_fits(m, s)) return false;
             const std::uint64_t mask = signal_mask(s) << s.start;
             if (used & mask) return false;  // overlapping signals
             used |= mask;
@@ -78,8 +83,7 @@ constexpr bool table_is_consistent() {
     }
     return true;
 }
-}  // namespace detail
-static_assert(detail::table_is_consistent(), "s-bot CAN message table: a signal overflows its frame, its bit width, or overlaps another");
+static_assert(table_is_consistent(), "s-bot CAN message table: a signal overflows its frame, its bit width, or overlaps another");
 static_assert(spec(Msg::status_camera).id == status_id_base + static_cast<unsigned>(Node::camera));
 static_assert(spec(Msg::status_traction).id == status_id_base + static_cast<unsigned>(Node::traction));
 
