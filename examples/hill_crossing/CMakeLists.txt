@@ -22,6 +22,7 @@ add_library(hill_crossing_lib STATIC
   summary_table.cpp
   summary_tally.cpp
   svg_report.cpp
+  svg_text.cpp
   sweep.cpp
   text_table.cpp
   trial_checks.cpp

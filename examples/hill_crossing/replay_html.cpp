@@ -8,6 +8,7 @@
 
 #include "json_io.hpp"
 #include "replay_template.hpp"
+#include "svg_text.hpp"
 
 namespace swarmbot::hill_crossing {
 
@@ -66,7 +67,26 @@ json terrain_json(const mock::World& world) {
     return json{{"nx", nx}, {"ny", ny}, {"cell", cell}, {"max_height", max_h}, {"rle", rle}};
 }
 
+// One table row per s-bot; the page fills the state cells each frame.
+std::string robot_rows(std::size_t robots) {
+    std::string out;
+    for (std::size_t i = 0; i < robots; ++i) {
+        const std::string n = std::to_string(i);
+        out += "<tr><td>" + n + "</td><td id=\"robot-state-" + n + "\"></td><td class=\"toppled\" id=\"robot-toppled-" + n +
+               "\"></td></tr>\n";
+    }
+    return out;
+}
+
 }  // namespace
+
+IndexLabel index_label(std::size_t robots) {
+    IndexLabel l;
+    const std::string widest = std::to_string(robots > 0 ? robots - 1 : 0);
+    const double half_w = text_width(widest, 1.0) / 2, half_h = (text_ascent_em + text_descent_em) / 2;
+    l.font_per_radius = l.disc / std::hypot(half_w, half_h);
+    return l;
+}
 
 std::string replay_data_json(const ex::TrialSpec& spec, const ex::TrialRecord& record, const ex::ReplayLog& log) {
     json d;
@@ -95,6 +115,8 @@ std::string replay_data_json(const ex::TrialSpec& spec, const ex::TrialRecord& r
     d["dt"] = 0.1;
     d["ticks"] = log.ticks();
     d["robots"] = log.robots;
+    const IndexLabel label = index_label(log.robots);
+    d["label"] = {{"font_per_radius", label.font_per_radius}, {"ascent", text_ascent_em}, {"descent", text_descent_em}};
     json robots = json::array();
     const std::uint64_t ticks = log.ticks();
     for (std::size_t i = 0; i < log.robots; ++i) {
@@ -145,6 +167,8 @@ std::string replay_html(const ex::TrialSpec& spec, const ex::TrialRecord& record
                               scenario_label(spec.scenario) + ", seed " + std::to_string(spec.seed);
     for (auto p = html.find(title_marker); p != std::string::npos; p = html.find(title_marker))
         html.replace(p, title_marker.size(), title);
+    const std::string rows_marker = "/*ROBOT_ROWS*/";
+    html.replace(html.find(rows_marker), rows_marker.size(), robot_rows(log.robots));
     return html;
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The replay page. Everything is inline (no network, no external script); the program puts
-// the trial's data where /*REPLAY_DATA*/ stands. On a successful first draw the page sets
+// the trial's data where /*REPLAY_DATA*/ stands and a table row per s-bot where /*ROBOT_ROWS*/ does. On a successful first draw the page sets
 // <body data-replay="ok">; an uncaught error sets data-replay="error" and shows the message,
 // which is what the headless-Chromium test looks for.
 #include "replay_template.hpp"
@@ -19,9 +19,14 @@ const char* const replay_template = R"HTML(<!DOCTYPE html>
   #controls { display: flex; align-items: center; gap: 10px; margin: 6px 0; font-size: 13px; }
   #scrub { flex: 1; }
   #time { font-variant-numeric: tabular-nums; min-width: 150px; }
-  canvas { background: #fff; border: 1px solid #999; display: block; }
+  canvas { background: #fff; border: 1px solid #999; display: block; flex: none; }
   #error { color: #b00; font-weight: bold; }
   #legend { font-size: 12px; color: #555; margin-top: 4px; }
+  #view { display: flex; align-items: flex-start; gap: 10px; }
+  #robot-states { border-collapse: collapse; font-size: 12px; background: #fff; min-width: 220px; white-space: nowrap; }
+  #robot-states th, #robot-states td { border: 1px solid #ccc; padding: 2px 6px; text-align: left; }
+  #robot-states td:first-child { text-align: right; font-variant-numeric: tabular-nums; }
+  .toppled { color: #b00; }
 </style>
 </head>
 <body>
@@ -37,9 +42,14 @@ const char* const replay_template = R"HTML(<!DOCTYPE html>
   <input id="scrub" type="range" min="0" max="0" step="1" value="0">
   <span id="time"></span>
 </div>
+<div id="view">
 <canvas id="arena" width="900" height="600"></canvas>
+<table id="robot-states"><thead><tr><th>s-bot</th><th>state</th><th>toppled</th></tr></thead>
+<tbody>/*ROBOT_ROWS*/</tbody></table>
+</div>
 <div id="legend">Ring dots: the 8 LED groups (grey = off). Dark bar: gripper direction. Orange line: a grip
-(from the gripping s-bot to the gripped one). Label: the s-bot's state. Shading: terrain height (darker = higher).
+(from the gripping s-bot to the gripped one). Number: the s-bot's index; its state is in the table beside the
+arena (red: toppled). Shading: terrain height (darker = higher).
 Dashed circle: target zone around the light; dashed rectangle: start zone. Open FILE.html#t=30 to start paused at 30 s.</div>
 <div id="error"></div>
 <script type="application/json" id="replay-data">/*REPLAY_DATA*/</script>
@@ -71,7 +81,9 @@ window.onerror = function (message) {
   const ctx = canvas.getContext("2d");
   const L = D.arena[0], W = D.arena[1];
   const margin = 10;
-  const scale = Math.min((Math.min(window.innerWidth, 1400) - 40 - 2 * margin) / L, (600 - 2 * margin) / W);
+  const table = document.getElementById("robot-states");
+  const scale = Math.min((Math.min(window.innerWidth, 1400) - 60 - table.offsetWidth - 2 * margin) / L,
+                         (600 - 2 * margin) / W);
   canvas.width = Math.round(L * scale + 2 * margin);
   canvas.height = Math.round(W * scale + 2 * margin);
   function px(x) { return margin + x * scale; }
@@ -181,13 +193,32 @@ window.onerror = function (message) {
       ctx.stroke();
     }
     ctx.lineCap = "butt";
-    // State names last, above everything.
+    // Indices last, inside their bodies (D.label: the C++ side sizes them so that the widest
+    // index stays within D.label.disc of the radius); the states are in the table.
+    const fontPx = D.label.font_per_radius * r;
+    ctx.font = fontPx + "px sans-serif"; ctx.textAlign = "center"; ctx.textBaseline = "alphabetic";
+    ctx.lineWidth = 3; ctx.strokeStyle = "#fff"; ctx.fillStyle = "#000";
+    const lift = (D.label.ascent - D.label.descent) / 2 * fontPx;  // centres the box on the body
     for (let i = 0; i < N; ++i) {
-      const x = px(R[i].x[t] / 1000), y = py(R[i].y[t] / 1000);
-      const toppled = (R[i].state[t] & 1) === 1;
+      const x = px(R[i].x[t] / 1000), y = py(R[i].y[t] / 1000) + lift;
+      ctx.strokeText(String(i), x, y);
+      ctx.fillText(String(i), x, y);
+    }
+  }
+
+  // The table beside the arena: each s-bot's state at tick t (cells written only on change).
+  const stateCell = [], toppledCell = [];
+  for (let i = 0; i < N; ++i) {
+    stateCell.push(document.getElementById("robot-state-" + i));
+    toppledCell.push(document.getElementById("robot-toppled-" + i));
+    if (stateCell[i] === null || toppledCell[i] === null) throw new Error("no table row for s-bot " + i);
+  }
+  function updateTable(t) {
+    for (let i = 0; i < N; ++i) {
       const name = D.states[R[i].state[t] >> 1] || "?";
-      ctx.fillStyle = "#000";
-      ctx.fillText(i + ": " + name + (toppled ? " (toppled)" : ""), x, y - r - 6);
+      const toppled = (R[i].state[t] & 1) === 1 ? "yes" : "";
+      if (stateCell[i].textContent !== name) stateCell[i].textContent = name;
+      if (toppledCell[i].textContent !== toppled) toppledCell[i].textContent = toppled;
     }
   }
 
@@ -203,7 +234,10 @@ window.onerror = function (message) {
 
   function draw() {
     drawStatic();
-    if (T > 0) drawRobots(Math.min(T - 1, Math.floor(tick)));
+    if (T > 0) {
+      drawRobots(Math.min(T - 1, Math.floor(tick)));
+      updateTable(Math.min(T - 1, Math.floor(tick)));
+    }
     const shown = T > 0 ? Math.min(T - 1, Math.floor(tick)) : 0;
     scrub.value = String(shown);
     timeLabel.textContent = "t = " + ((shown + 1) * D.dt).toFixed(1) + " s / " + (T * D.dt).toFixed(1) + " s";

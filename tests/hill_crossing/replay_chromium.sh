@@ -1,7 +1,8 @@
 #!/bin/sh
 # SPDX-License-Identifier: MIT
 # The --replay page renders in headless Chromium: the page reports a successful first draw
-# (data-replay="ok" in the DOM), the console shows no error, and a screenshot is not blank.
+# (data-replay="ok" in the DOM) and fills the table of the s-bots' states, the console shows no
+# error, and a screenshot is not blank.
 # usage: replay_chromium.sh HILL_CROSSING CHECK_PNG_PY. Exit 77 (CTest: skipped) without Chromium.
 set -u
 hc=$1
@@ -32,6 +33,10 @@ chrome() {
 chrome --dump-dom "file://$tmp/replay.html" > "$tmp/dom.html" 2> "$tmp/dom.log" || fail "chromium --dump-dom failed"
 grep -q 'data-replay="ok"' "$tmp/dom.html" || { cat "$tmp/dom.log"; grep -o 'replay error:[^<]*' "$tmp/dom.html"; fail "the page did not report a successful draw"; }
 if grep -q 'data-replay="error"' "$tmp/dom.html"; then fail "the page reported: $(grep -o 'replay error:[^<]*' "$tmp/dom.html")"; fi
+# The states are listed beside the arena, not drawn on it: the page fills one row per s-bot.
+for i in 0 1 2; do
+    grep -q "id=\"robot-state-$i\">[^<][^<]*<" "$tmp/dom.html" || fail "the state of s-bot $i is not in the table"
+done
 
 chrome --screenshot="$tmp/shot.png" --window-size=1000,700 --virtual-time-budget=3000 "file://$tmp/replay.html" \
     > "$tmp/shot.out" 2> "$tmp/shot.log" || fail "chromium --screenshot failed"
