@@ -5,6 +5,12 @@ target_link_libraries(bench_controller PRIVATE swarmbot::core CLI11::CLI11 swarm
 swarmbot_warnings(bench_controller)
 # The replaced global operator new/delete pair malloc and free on purpose.
 target_compile_options(bench_controller PRIVATE -Wno-mismatched-new-delete)
+# The same with an hsm::TransitionLog attached (the observer's cost; docs/performance.md).
+add_executable(bench_controller_observed bench_controller.cpp)
+target_link_libraries(bench_controller_observed PRIVATE swarmbot::core CLI11::CLI11 swarmbot_atomic64)
+target_compile_definitions(bench_controller_observed PRIVATE SWARMBOT_BENCH_OBSERVED)
+swarmbot_warnings(bench_controller_observed)
+target_compile_options(bench_controller_observed PRIVATE -Wno-mismatched-new-delete)
 
 if(SWARMBOT_BUILD_TESTS)
   foreach(strategy IN ITEMS independent basic preemptive coordination)

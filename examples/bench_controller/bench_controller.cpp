@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <new>
 #include <string>
+#include <type_traits>
 
 #include "swarmbot/controller.hpp"
 
@@ -31,6 +32,14 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 using namespace swarmbot;
+
+// bench_controller_observed is this program with an hsm::TransitionLog attached to the machine;
+// a separate binary, so that the observed instantiation does not change the inlining of the other.
+#ifdef SWARMBOT_BENCH_OBSERVED
+using BenchObserver = hsm::TransitionLog<64>;
+#else
+using BenchObserver = hsm::no_observer;
+#endif
 
 // Plays a 60 s cycle of situations that visits every state of every strategy: open ground
 // with the light ahead, an obstacle, a steep slope, green s-bots close by (aggregation and
@@ -80,7 +89,9 @@ private:
 template <class S>
 int run(const char* controller_name, unsigned long long ticks, bool require_zero) {
     SyntheticHal hal;
-    Controller<S, SyntheticHal> controller(hal, 42);
+    Controller<S, SyntheticHal, BenchObserver> controller(hal, 42);
+    [[maybe_unused]] BenchObserver observer;
+    if constexpr (!std::is_same_v<BenchObserver, hsm::no_observer>) controller.set_observer(&observer);
     controller.start();
     unsigned visited_mask = 0;
     const unsigned long long before = allocations.load();

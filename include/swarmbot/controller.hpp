@@ -8,6 +8,9 @@
 // Parameters::stale_after, the machine escapes to Safe Stop and the safe command (tracks and
 // turret stopped, gripper unchanged, LEDs off) is written; when fresh data comes back the
 // machine resumes the state it was in.
+//
+// Observer (optional, hsm/observer.hpp): a type whose hooks see the machine's transitions with
+// the ControlContext (its `tick` is the controller's tick); attach one with set_observer().
 
 #include <cstdint>
 
@@ -27,11 +30,11 @@ constexpr std::uint64_t controller_seed(std::uint64_t trial_seed, std::uint64_t 
     return z ^ (z >> 29);
 }
 
-template <class Strategy, SBotHAL HAL>
+template <class Strategy, SBotHAL HAL, class Observer = hsm::no_observer>
 class Controller {
 public:
     using strategy = Strategy;
-    using machine_type = strategy_machine<Strategy>;
+    using machine_type = strategy_machine<Strategy, Observer>;
 
     Controller(HAL& hal, std::uint64_t seed, const Parameters& params = Parameters{})
         : hal_(hal), params_(params), rng_(seed) {}
@@ -78,6 +81,13 @@ public:
 
     // Deactivate the HAL (it commands the safe state).
     HalStatus stop() { return hal_.deactivate(); }
+
+    // Attach the machine's observer (nullptr detaches); it must outlive its attachment.
+    void set_observer(Observer* o)
+        requires machine_type::observed
+    {
+        machine_.set_observer(o);
+    }
 
     const machine_type& machine() const { return machine_; }
     machine_type& machine() { return machine_; }

@@ -107,9 +107,10 @@ struct IndependentStrategy {
     using start = IndependentPhototaxis<Self>;
 };
 
-template <class X>
+// Observer: see hsm/observer.hpp (none by default).
+template <class X, class Observer = hsm::no_observer>
 using strategy_machine = hsm::Machine<ControlContext, typename detail::tree_of<typename X::nodes>::type,
-                                      typename X::start, SafeStop, hsm::history>;
+                                      typename X::start, SafeStop, hsm::history, Observer>;
 
 namespace strategies {
 

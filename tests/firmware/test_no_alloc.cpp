@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Zero heap allocations on the per-tick path. This program replaces the global operator
 // new/delete and glibc's malloc family with counting versions, then runs a machine for
-// 10,000 updates and the Controller of every strategy for 10,000 ticks, and asserts that
-// nothing was allocated meanwhile.
+// 10,000 updates and the Controller of every strategy (and one with an observer attached) for
+// 10,000 ticks, and asserts that nothing was allocated meanwhile.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -15,6 +15,7 @@
 #include "swarmbot/controller.hpp"
 #include "swarmbot/hal.hpp"
 #include "swarmbot/hsm/machine.hpp"
+#include "swarmbot/hsm/observer.hpp"
 #include "swarmbot/hsm/recorder.hpp"
 #include "swarmbot/random.hpp"
 #include "swarmbot/strategies.hpp"
@@ -164,7 +165,7 @@ struct SafeStop {
 
 using Tree = hsm::tree<hsm::composite<Search, hsm::leaf<Phototaxis>, hsm::leaf<Avoid>>, hsm::leaf<Grip>,
                        hsm::leaf<Connected>, hsm::leaf<SafeStop>>;
-using Machine = hsm::Machine<Ctx, Tree, Search, SafeStop, hsm::history>;
+using Machine = hsm::Machine<Ctx, Tree, Search, SafeStop, hsm::history, hsm::Recorder>;
 
 constexpr int updates = 10'000;
 }  // namespace
@@ -185,7 +186,7 @@ TEST_CASE("a machine allocates nothing over 10,000 updates, transitions and faul
     Ctx ctx;
     Machine machine;
     hsm::Recorder recorder;
-    machine.set_recorder(&recorder);
+    machine.set_observer(&recorder);
     std::uint32_t transitions_seen = 0;
     std::uint32_t faults = 0;
     const Counters c = allocations_during([&] {
@@ -271,4 +272,19 @@ TEMPLATE_TEST_CASE("a Controller allocates nothing over 10,000 ticks, from its s
     CHECK(states_visited >= 3);  // the run went through several states...
     CHECK(safe_stops > 0);       // ...and through the fault escape
     CHECK(controller.ticks() == static_cast<std::uint64_t>(updates + ticks_per_start_state * static_cast<int>(state_count)));
+}
+
+TEST_CASE("a Controller with an attached observer allocates nothing over 10,000 ticks") {
+    using Log = swarmbot::hsm::TransitionLog<16>;
+    FeedHal hal(1);
+    swarmbot::Controller<swarmbot::strategies::Coordination, FeedHal, Log> controller(hal, swarmbot::controller_seed(1, 0));
+    Log log;
+    controller.set_observer(&log);
+    const Counters c = allocations_during([&] {
+        controller.start();
+        for (int i = 0; i < updates; ++i) controller.tick();
+    });
+    CHECK(c.news == 0);
+    CHECK(c.mallocs == 0);
+    CHECK(log.total() > Log::capacity);  // the ring wrapped: the observer ran throughout
 }

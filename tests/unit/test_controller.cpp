@@ -3,8 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <iterator>
+#include <string>
 
 #include "swarmbot/controller.hpp"
+#include "swarmbot/hsm/observer.hpp"
 
 using namespace swarmbot;
 
@@ -85,6 +88,35 @@ TEST_CASE("Controller: stale data or a HAL fault -> Safe Stop with the safe comm
     hal.next.age[0] = std::nanf("");  // NaN age counts as stale
     c.tick();
     CHECK(c.safe_stopped());
+}
+
+TEST_CASE("Controller: an attached observer sees each transition with the controller's tick, fault escape included") {
+    using I = strategies::Independent;
+    using C = Controller<I, ScriptHal, hsm::TransitionLog<8>>;
+    using M = C::machine_type;
+    ScriptHal hal;
+    C c(hal, 1);
+    hsm::TransitionLog<8> log;
+    c.set_observer(&log);
+    REQUIRE(c.start().ok());
+    c.tick();                    // tick 0: Independent Phototaxis stays
+    hal.next.proximity[0] = 900;  // tick 1: an obstacle ahead
+    c.tick();
+    hal.next.age[static_cast<std::size_t>(Device::camera)] = 0.5f;  // tick 2: stale, Safe Stop
+    c.tick();
+    hal.next.age[static_cast<std::size_t>(Device::camera)] = 0.0f;  // tick 3: resume Avoid Obstacle
+    c.tick();
+    hal.next.proximity[0] = 0;  // tick 4: clear
+    c.tick();
+    constexpr hsm::StateId photo = M::id_of<IndependentPhototaxis<I>>, avoid = M::id_of<AvoidObstacle<I>>,
+                           stop = M::id_of<SafeStop>;
+    using T = hsm::LoggedTransition;
+    const T expected[] = {{0, hsm::no_state, photo}, {1, photo, avoid}, {2, avoid, stop}, {3, stop, avoid}, {4, avoid, photo}};
+    REQUIRE(log.size() == std::size(expected));
+    for (std::size_t i = 0; i < log.size(); ++i) CHECK(log[i] == expected[i]);
+    char path[64];
+    M::state_path(log[2].to, path, sizeof path);
+    CHECK(std::string(path) == "Safe Stop");
 }
 
 TEST_CASE("Controller: the RNG is seeded, so the same seed gives the same run") {

@@ -8,6 +8,7 @@
 
 #include "swarmbot/hsm/diagram.hpp"
 #include "swarmbot/hsm/machine.hpp"
+#include "swarmbot/hsm/recorder.hpp"
 
 namespace hsm = swarmbot::hsm;
 
@@ -116,6 +117,7 @@ using Tree = hsm::tree<hsm::leaf<Idle>,
                        hsm::leaf<Stopped>, hsm::leaf<Bouncer>, hsm::leaf<Looper>, hsm::leaf<SafeStop>>;
 using M = hsm::Machine<Ctx, Tree, Idle, SafeStop, hsm::history>;
 using MResumeIdle = hsm::Machine<Ctx, Tree, Idle, SafeStop, Idle>;
+using MRecorded = hsm::Machine<Ctx, Tree, Idle, SafeStop, hsm::history, hsm::Recorder>;
 
 // A second configuration of the same state types without Cruising and Braking.
 struct Solo {
@@ -224,10 +226,10 @@ TEST_CASE("hsm: a self-transition re-enters the state and one to an ancestor re-
 
 TEST_CASE("hsm: a transition requested in an entry action runs after that entry chain completes") {
     Ctx c;
-    M m;
+    MRecorded m;
     m.start(c);
     hsm::Recorder rec;
-    m.set_recorder(&rec);
+    m.set_observer(&rec);
     c.trace.clear();
     c.go = 4;
     m.update(c);

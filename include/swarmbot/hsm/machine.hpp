@@ -39,6 +39,8 @@
 //   the top level); clear_fault(ctx) returns to the designated Resume state, or with
 //   `hsm::history` to the leaf that was active when the fault came. While in fault, update()
 //   runs only the Fault state's update.
+// - Observation (observer.hpp): the Observer parameter's hooks see every transition (start
+//   included), entry and exit; with the default no_observer none of that code exists.
 // - Nothing allocates, throws, or uses RTTI or virtual dispatch.
 
 #include <array>
@@ -48,7 +50,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "swarmbot/hsm/recorder.hpp"
+#include "swarmbot/hsm/observer.hpp"
 #include "swarmbot/hsm/tree.hpp"
 #include "swarmbot/hsm/type_list.hpp"
 
@@ -108,9 +110,12 @@ using declared_targets_t = typename detail::targets_of<declared_transitions_t<S>
 template <class Machine, class From>
 class Control;
 
-template <class Context, class Tree, class Initial, class Fault = no_fault, class Resume = history>
+template <class Context, class Tree, class Initial, class Fault = no_fault, class Resume = history,
+          class Observer = no_observer>
 class Machine {
     using info = tree_info<Tree>;
+    static_assert(machine_observer<Observer, Context>,
+                  "hsm: the observer has none of on_transition, on_enter, on_exit for this context");
 
 public:
     using context_type = Context;
@@ -124,6 +129,8 @@ public:
     static constexpr StateId id_of = static_cast<StateId>(index_of_v<S, states>);
 
     static constexpr bool has_fault = !std::is_same_v<Fault, no_fault>;
+    using observer_type = Observer;
+    static constexpr bool observed = !std::is_same_v<Observer, no_observer>;
 
     static_assert(contains<Initial>, "hsm: the initial state is not a state of this machine");
 
@@ -134,6 +141,11 @@ public:
     static constexpr std::uint8_t depth(StateId s) { return info::tables.depth[s]; }
     static constexpr const char* state_name(StateId s) { return names_[s]; }
     static constexpr StateId initial_state() { return id_of<Initial>; }
+    // The leaf a transition to `s` ends in: s, then its initial children down to a leaf.
+    static constexpr StateId leaf_of(StateId s) {
+        while (!is_leaf(s)) s = initial_child(s);
+        return s;
+    }
     static constexpr StateId fault_state() {
         if constexpr (has_fault) {
             return id_of<Fault>;
@@ -161,7 +173,7 @@ public:
         } else {
             visit(active_, [&]<std::size_t I>() { update_path<I>(ctx); });
         }
-        settle(ctx);
+        if (pending_ != no_state) settle(ctx);  // most updates request nothing: no call for them
     }
 
     void enter_fault(Context& ctx) {
@@ -234,7 +246,17 @@ public:
         return std::get<index_of_v<S, states>>(objects_);
     }
 
-    void set_recorder(Recorder* r) { recorder_ = r; }
+    // Attach the observer (nullptr detaches); the machine does not own it.
+    void set_observer(Observer* o)
+        requires observed
+    {
+        observer_ = o;
+    }
+    Observer* observer() const
+        requires observed
+    {
+        return observer_;
+    }
 
 private:
     template <class M, class F>
@@ -278,7 +300,9 @@ private:
     }
 
     void call_enter(Context& ctx, StateId id) {
-        if (recorder_) recorder_->record(entered(id));
+        if constexpr (observes_entries<Observer, Context>) {
+            if (observer_ != nullptr) observer_->on_enter(std::as_const(ctx), id);
+        }
         visit(id, [&]<std::size_t I>() {
             using S = state_at<I>;
             auto& s = std::get<I>(objects_);
@@ -294,7 +318,15 @@ private:
             auto& s = std::get<I>(objects_);
             if constexpr (requires { s.exit(ctx); }) s.exit(ctx);
         });
-        if (recorder_) recorder_->record(exited(id));
+        if constexpr (observes_exits<Observer, Context>) {
+            if (observer_ != nullptr) observer_->on_exit(std::as_const(ctx), id);
+        }
+    }
+
+    void notify_transition(const Context& ctx, StateId from, StateId target) {
+        if constexpr (observes_transitions<Observer, Context>) {
+            if (observer_ != nullptr) observer_->on_transition(ctx, from, leaf_of(target));
+        }
     }
 
     static bool is_ancestor_or_self(StateId ancestor, StateId s) {
@@ -309,6 +341,7 @@ private:
         in_fault_ = false;
         overflowed_ = false;
         pending_ = no_state;
+        notify_transition(ctx, no_state, target);
         enter_down(ctx, no_state, target);
         settle(ctx);
     }
@@ -329,7 +362,7 @@ private:
 
     // One transition from the active leaf to `target`.
     void go(Context& ctx, StateId target) {
-        if (recorder_) recorder_->record(transited(active_, target));
+        notify_transition(ctx, active_, target);
         // Exit up to the lowest common ancestor; external semantics: if target is the active
         // leaf or one of its ancestors, it is exited too.
         StateId s = active_;
@@ -362,7 +395,8 @@ private:
     StateId saved_ = no_state;
     bool in_fault_ = false;
     bool overflowed_ = false;
-    Recorder* recorder_ = nullptr;
+    // Observer* when observed; otherwise an empty member that takes no storage.
+    [[no_unique_address]] std::conditional_t<observed, Observer*, no_observer> observer_{};
 };
 
 // What a state sees of its machine while it runs: transition requests, and queries.

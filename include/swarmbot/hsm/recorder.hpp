@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // A fixed-capacity log of a machine's enter/exit/transition events, for tests that assert
-// exact sequences. Attach with Machine::set_recorder(&recorder); detach with nullptr. No heap.
+// exact sequences: an observer (observer.hpp) that takes every hook. Use it as the machine's
+// Observer parameter and attach with Machine::set_observer(&recorder); detach with nullptr. No heap.
 
 #include <array>
 #include <cstddef>
@@ -16,7 +17,7 @@ enum class EventKind : std::uint8_t { enter, exit, transition };
 struct Event {
     EventKind kind = EventKind::enter;
     StateId state = no_state;   // entered / exited state, or the transition's source leaf
-    StateId target = no_state;  // the transition's requested target (transition events only)
+    StateId target = no_state;  // the leaf the transition ends in (transition events only)
 
     friend constexpr bool operator==(const Event&, const Event&) = default;
 };
@@ -35,6 +36,18 @@ public:
         } else {
             ++dropped_;
         }
+    }
+    template <class Context>
+    constexpr void on_transition(const Context&, StateId from, StateId to) {
+        record(transited(from, to));
+    }
+    template <class Context>
+    constexpr void on_enter(const Context&, StateId s) {
+        record(entered(s));
+    }
+    template <class Context>
+    constexpr void on_exit(const Context&, StateId s) {
+        record(exited(s));
     }
     constexpr void clear() {
         count_ = 0;
