@@ -5,6 +5,7 @@
 # whose results are consumed in order (ordered_runs.hpp).
 add_library(swarmbot_programs STATIC
   atomic_output.cpp
+  comma_list.cpp
   output_target.cpp
   printable.cpp
   run_budget.cpp

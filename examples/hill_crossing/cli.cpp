@@ -19,6 +19,7 @@
 #include <system_error>
 #include <thread>
 
+#include "comma_list.hpp"
 #include "json_io.hpp"
 #include "output_target.hpp"
 #include "printable.hpp"
@@ -253,10 +254,7 @@ CliResult error_result(const std::string& message) {
 // Refinement names, comma-separated; nullopt names the first unknown one in `error`.
 std::optional<Refinements> parse_refinement_names(std::string_view flag, const std::string& list, std::string& error) {
     Refinements set;
-    std::size_t from = 0;
-    while (from <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', from), list.size());
-        const std::string name = list.substr(from, comma - from);
+    for (const std::string& name : programs::comma_items(list)) {
         Refinement r{};
         if (name == "all") {
             set = Refinements::all();
@@ -266,7 +264,6 @@ std::optional<Refinements> parse_refinement_names(std::string_view flag, const s
             error = fail(flag, in_quotes(name) + " is not a refinement").error.message;
             return std::nullopt;
         }
-        from = comma + 1;
     }
     return set;
 }
@@ -322,13 +319,10 @@ std::optional<std::string> parse_settings(const Values& v, const Options& o, Run
 // --robots-sweep's list: group sizes in [1, max_robots], comma-separated, none repeated.
 std::optional<std::vector<std::size_t>> parse_group_sizes(const std::string& text) {
     std::vector<std::size_t> sizes;
-    std::size_t begin = 0;
-    while (begin <= text.size()) {
-        const std::size_t end = std::min(text.find(',', begin), text.size());
-        const auto n = ex::parse_flag_integer(std::string_view(text).substr(begin, end - begin), ex::max_robots);
+    for (const std::string& item : programs::comma_items(text)) {
+        const auto n = ex::parse_flag_integer(item, ex::max_robots);
         if (!n || *n < 1 || std::find(sizes.begin(), sizes.end(), *n) != sizes.end()) return std::nullopt;
         sizes.push_back(static_cast<std::size_t>(*n));
-        begin = end + 1;
     }
     return sizes;
 }
@@ -521,16 +515,13 @@ std::optional<std::string> parse_sweep(const Values& v, Cli& c) {
     c.sweep_parameter = arg.substr(0, eq);
     const ex::SettingRef ref = ex::find_setting(c.sweep_parameter);
     if (!ref.found()) return fail("NAME=VALUES", in_quotes(c.sweep_parameter) + " is not a parameter").error.message;
-    std::size_t from = eq + 1;
-    while (from <= arg.size()) {
-        const std::size_t comma = std::min(arg.find(',', from), arg.size());
-        c.sweep_values.push_back(arg.substr(from, comma - from));
+    for (const std::string& value : programs::comma_items(std::string_view(arg).substr(eq + 1))) {
+        c.sweep_values.push_back(value);
         ex::Settings probe = c.config.settings;
         if (auto e = ex::set_parameter(probe, ref, c.sweep_values.back())) return "sweep: " + printable_argument(*e);
         for (const ex::Scenario& sc : c.config.scenarios) {
             if (auto e = ex::check_world_settings(probe, sc, c.config.seed)) return "sweep: " + *e + "; expected a consistent model";
         }
-        from = comma + 1;
     }
     return std::nullopt;
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "comma_list.hpp"
 #include "swarmbot/experiment/scenario_flags.hpp"
 
 namespace swarmbot::board_emulator {
@@ -26,18 +27,6 @@ ParseResult fail(std::string message) {
 
 const char* const known_flags[] = {"--can", "--lockstep", "--robots", "--strategy", "--hill-slope", "--hill-angle", "--seed",
                                    "--time-limit", "--noise", "--json", "--lockstep-timeout-ms", "--allow-invalid", "--key-files", "--help"};
-
-// Comma-separated non-empty items ("a,,b" has an empty one).
-std::vector<std::string> split_commas(const std::string& text) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = text.find(',', start);
-        out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) return out;
-        start = comma + 1;
-    }
-}
 
 // The flag a CLI11 error is about (the longest known flag its message names), or "".
 std::string flag_in(const std::string& message) {
@@ -108,7 +97,7 @@ ParseResult parse_options(int argc, char** argv) {
     o.lockstep = lockstep;
     o.allow_invalid = allow_invalid;
     // --can: names, one robot each, none twice.
-    for (const std::string& name : split_commas(can)) {
+    for (const std::string& name : swarmbot::programs::comma_items(can)) {
         if (name.empty() || name.size() >= IFNAMSIZ || name.find_first_of(" /\t") != std::string::npos)
             return fail("--can: '" + can + "' is not valid; expected interface names (1 to " + std::to_string(IFNAMSIZ - 1) +
                         " characters) separated by commas");
@@ -151,7 +140,7 @@ ParseResult parse_options(int argc, char** argv) {
         o.json = json;
     }
     if (o_keys->count() > 0) {
-        const std::vector<std::string> files = split_commas(key_files);
+        const std::vector<std::string> files = swarmbot::programs::comma_items(key_files);
         if (files.size() != o.interfaces.size())
             return fail("--key-files: " + std::to_string(files.size()) + " files for " + std::to_string(o.interfaces.size()) +
                         " interfaces; expected one key file per robot");

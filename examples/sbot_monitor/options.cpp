@@ -9,6 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "comma_list.hpp"
+#include "printable.hpp"
+
 namespace sbot_monitor {
 
 namespace {
@@ -30,19 +33,16 @@ std::optional<double> seconds(const std::string& text) {
 
 // The interfaces of a comma-separated --can value, or the error line.
 std::string split_interfaces(const std::string& can, std::vector<std::string>& out) {
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = can.find(',', start);
-        const std::string name = can.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    for (const std::string& name : swarmbot::programs::comma_items(can)) {
         if (name.empty() || name.size() >= IFNAMSIZ || name.find_first_of(" /\t") != std::string::npos)
-            return "--can: '" + can + "' is not valid; expected interface names (1 to " + std::to_string(IFNAMSIZ - 1) +
-                   " characters) separated by commas";
-        if (std::find(out.begin(), out.end(), name) != out.end()) return "--can: interface '" + name + "' given twice";
-        if (::if_nametoindex(name.c_str()) == 0) return "--can: interface '" + name + "' does not exist";
+            return "--can: " + swarmbot::programs::quoted(can) + " is not valid; expected interface names (1 to " +
+                   std::to_string(IFNAMSIZ - 1) + " characters) separated by commas";
+        if (std::find(out.begin(), out.end(), name) != out.end())
+            return "--can: interface " + swarmbot::programs::quoted(name) + " given twice";
+        if (::if_nametoindex(name.c_str()) == 0) return "--can: interface " + swarmbot::programs::quoted(name) + " does not exist";
         out.push_back(name);
-        if (comma == std::string::npos) return "";
-        start = comma + 1;
     }
+    return "";
 }
 
 }  // namespace

@@ -172,13 +172,20 @@ using StudyStrategies = StrategySet<strategies::study::Independent, strategies::
 using RefinedStrategies =
     StrategySet<strategies::Independent, strategies::Basic, strategies::Preemptive, strategies::Coordination>;
 
+// f.template operator()<Set>() with the strategy set of `family`.
+template <class F>
+decltype(auto) with_family(Family family, F&& f) {
+    if (family == Family::study) return f.template operator()<StudyStrategies>();
+    return f.template operator()<RefinedStrategies>();
+}
+
 // Call f.template operator()<Strategy>() for the strategy of `family` named `name`
 // ("independent", "basic", "preemptive", "coordination"); returns false, calling nothing, if it is
 // unknown.
 template <class F>
 bool with_strategy(Family family, const char* name, F&& f) {
     if (name == nullptr) return false;
-    return family == Family::study ? StudyStrategies::with(name, f) : RefinedStrategies::with(name, f);
+    return with_family(family, [&]<class Set>() { return Set::with(name, f); });
 }
 // The refined family's strategy named `name`.
 template <class F>

@@ -39,21 +39,27 @@ template <StrategyConfiguration... S>
 struct StrategySet {
     using members = hsm::type_list<S...>;
     static constexpr std::size_t size = sizeof...(S);
-    static constexpr std::array<std::string_view, sizeof...(S)> names{std::string_view{S::name}...};
+    static constexpr std::array<const char*, sizeof...(S)> names{S::name...};
+    static constexpr std::array<const char*, sizeof...(S)> titles{S::title...};
+    static constexpr std::array<Refinements, sizeof...(S)> refinements{S::refinements...};
 
     static constexpr bool names_unique() {
         for (std::size_t i = 0; i < size; ++i)
             for (std::size_t j = i + 1; j < size; ++j)
-                if (names[i] == names[j]) return false;
+                if (std::string_view{names[i]} == names[j]) return false;
         return true;
     }
     static_assert(names_unique(), "StrategySet: two strategies share a name");
 
     // Whether some member is named `name`.
     static constexpr bool contains(std::string_view name) {
-        for (std::string_view n : names)
-            if (n == name) return true;
-        return false;
+        return index_of(name) < size;
+    }
+    // The position of the member named `name`, or size if there is none.
+    static constexpr std::size_t index_of(std::string_view name) {
+        for (std::size_t i = 0; i < size; ++i)
+            if (name == names[i]) return i;
+        return size;
     }
 
     // Call f.template operator()<Member>() for the member named `name`; false, calling nothing,
@@ -61,6 +67,14 @@ struct StrategySet {
     template <class F>
     static bool with(std::string_view name, F&& f) {
         return ((name == std::string_view{S::name} ? (f.template operator()<S>(), true) : false) || ...);
+    }
+
+    // Call f.template operator()<Member>() for the member at position `index`; false, calling
+    // nothing, if index >= size.
+    template <class F>
+    static bool with_index(std::size_t index, F&& f) {
+        std::size_t i = 0;
+        return ((index == i++ ? (f.template operator()<S>(), true) : false) || ...);
     }
 
     // Call f.template operator()<Member>() for every member, in order.

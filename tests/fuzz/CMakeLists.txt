@@ -81,7 +81,8 @@ if(TARGET swarmbot_hal_mock)
     set(hc_globs ${mock_globs} "${PROJECT_SOURCE_DIR}/experiment/include/*.hpp" "${hc_dir}/*.hpp" "${common_dir}/*.hpp")
     # hill_crossing's command line.
     swarmbot_fuzz_target(cli SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cli.cpp ${hc_dir}/cli.cpp
-      ${common_dir}/output_target.cpp ${common_dir}/printable.cpp ${common_dir}/temporary_file.cpp MAX_LEN 512
+      ${common_dir}/comma_list.cpp ${common_dir}/output_target.cpp ${common_dir}/printable.cpp ${common_dir}/temporary_file.cpp
+      MAX_LEN 512
       DICT cli.dict INCLUDES ${hc_includes} DEPENDS_GLOB ${hc_globs})
     # The merge of hill_crossing --json documents, streamed as merge reads files. Inputs of 8 KB
     # stand for up to 768 KB through fuzz_json's repetition byte (deep nesting, long pieces).

@@ -81,12 +81,15 @@ std::vector<hsm::LoggedTransition> entries(const Log& log) {
 
 }  // namespace
 
-// No observer: nothing stored. This machine's states are empty, so a stored pointer could not fit;
-// the Coordination machine (8-aligned) with an observer adds exactly its pointer.
+// No observer: nothing stored. The observed machine holds a pointer more, so the unobserved one
+// holds none; on 64-bit targets the Coordination machine (8-aligned, no padding left for a
+// pointer) with an observer adds exactly its pointer.
 static_assert(std::is_empty_v<hsm::no_observer>);
-static_assert(sizeof(M<>) < sizeof(void*) && sizeof(M<Log>) > sizeof(void*));
+static_assert(sizeof(M<>) + sizeof(void*) <= sizeof(M<Log>));
+#if UINTPTR_MAX == UINT64_MAX
 static_assert(sizeof(swarmbot::strategy_machine<swarmbot::strategies::Coordination>) + sizeof(void*) ==
               sizeof(swarmbot::strategy_machine<swarmbot::strategies::Coordination, Log>));
+#endif
 static_assert(!M<>::observed && M<Log>::observed);
 static_assert(hsm::machine_observer<hsm::Recorder, Ctx> && hsm::machine_observer<EntryCounter, Ctx>);
 static_assert(!hsm::machine_observer<int, Ctx> && !hsm::machine_observer<std::string, Ctx>);

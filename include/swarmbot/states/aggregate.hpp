@@ -36,12 +36,13 @@ struct Aggregate {
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
         if (p.red.seen || p.green.seen) last_company = c.tick;
-        const bool blocked = p.red.far() && p.obstacle_towards(p.red.bearing, prm.turn_in_place_bearing);
-        if (!blocked) last_unblocked = c.tick;
+        const bool watch_blocked = uses<X>(c, Refinement::blocked_approach);
+        if (!watch_blocked || !(p.red.far() && p.obstacle_towards(p.red.bearing, prm.turn_in_place_bearing)))
+            last_unblocked = c.tick;
         behaviours::set_leds(c.command, Colour::green);
         behaviours::align_tracks_with_turret(c.command, p, prm);
         const float speed = prm.max_track_speed * prm.approach_speed_fraction;
-        if (p.red.close || (uses<X>(c, Refinement::blocked_approach) && c.seconds_since(last_unblocked) >= prm.blocked_approach_time)) {
+        if (p.red.close || (watch_blocked && c.seconds_since(last_unblocked) >= prm.blocked_approach_time)) {
             ctl.template transit<SelfAssemble<X>>();
         } else if (p.red.far()) {
             behaviours::head_towards(c.command, p, prm, p.red.bearing, speed);

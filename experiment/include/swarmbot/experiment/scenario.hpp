@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string_view>
 
@@ -16,25 +17,31 @@
 
 namespace swarmbot::experiment {
 
+// A strategy of the experiment: its position in the strategy sets of both families
+// (RefinedStrategies, StudyStrategies), which list the same names in the same order.
 enum class StrategyId : std::uint8_t { independent, basic, preemptive, coordination };
 inline constexpr StrategyId all_strategies[] = {StrategyId::independent, StrategyId::basic, StrategyId::preemptive,
                                                  StrategyId::coordination};
+static_assert(std::size(all_strategies) == RefinedStrategies::size && RefinedStrategies::size == StudyStrategies::size);
+static_assert(
+    [] {
+        constexpr const char* ids[] = {"independent", "basic", "preemptive", "coordination"};  // the enum's order
+        for (std::size_t i = 0; i < std::size(ids); ++i)
+            if (RefinedStrategies::index_of(ids[i]) != i || StudyStrategies::index_of(ids[i]) != i) return false;
+        return true;
+    }(),
+    "StrategyId: the strategy sets list the strategies in another order");
+
+constexpr std::size_t strategy_index(StrategyId s) { return static_cast<std::size_t>(s); }
 
 constexpr const char* strategy_name(StrategyId s) {
-    switch (s) {
-        case StrategyId::independent: return "independent";
-        case StrategyId::basic: return "basic";
-        case StrategyId::preemptive: return "preemptive";
-        case StrategyId::coordination: return "coordination";
-    }
-    return "?";
+    return strategy_index(s) < RefinedStrategies::size ? RefinedStrategies::names[strategy_index(s)] : "?";
 }
 
 inline std::optional<StrategyId> parse_strategy(std::string_view name) {
-    for (StrategyId s : all_strategies) {
-        if (name == strategy_name(s)) return s;
-    }
-    return std::nullopt;
+    const std::size_t i = RefinedStrategies::index_of(name);
+    if (i == RefinedStrategies::size) return std::nullopt;
+    return static_cast<StrategyId>(i);
 }
 
 inline std::optional<Family> parse_family(std::string_view name) {
@@ -46,13 +53,8 @@ inline std::optional<Family> parse_family(std::string_view name) {
 
 // The refinements that strategy `s` of the refined family honours (its X::refinements).
 constexpr Refinements applicable_refinements(StrategyId s) {
-    switch (s) {
-        case StrategyId::independent: return strategies::Independent::refinements;
-        case StrategyId::basic: return strategies::Basic::refinements;
-        case StrategyId::preemptive: return strategies::Preemptive::refinements;
-        case StrategyId::coordination: return strategies::Coordination::refinements;
-    }
-    return Refinements::none();
+    return strategy_index(s) < RefinedStrategies::size ? RefinedStrategies::refinements[strategy_index(s)]
+                                                       : Refinements::none();
 }
 
 // Which controller a trial runs: the study family, or the refined family with a set of

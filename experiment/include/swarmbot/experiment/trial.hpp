@@ -271,8 +271,8 @@ inline TrialRecord run_trial(const TrialSpec& spec, ReplayLog* replay = nullptr,
     Settings p = settings;
     p.controller.refinements = spec.controller.effective(spec.strategy);
     TrialRecord record;
-    with_strategy(spec.controller.family, strategy_name(spec.strategy),
-                  [&]<class S>() { record = run_trial<S>(spec, replay, p, observer, adjust); });
+    const auto run = [&]<class S>() { record = run_trial<S>(spec, replay, p, observer, adjust); };
+    with_family(spec.controller.family, [&]<class Set>() { Set::with_index(strategy_index(spec.strategy), run); });
     return record;
 }
 
