@@ -12,6 +12,8 @@ add_library(swarmbot_programs STATIC
   standard_output.cpp
   temporary_file.cpp)
 target_include_directories(swarmbot_programs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# printable.cpp: the experiment's header-only printable_text() (std only), also when the experiment is not built.
+target_include_directories(swarmbot_programs PRIVATE ${PROJECT_SOURCE_DIR}/experiment/include)
 target_compile_features(swarmbot_programs PUBLIC cxx_std_20)
 swarmbot_warnings(swarmbot_programs)
 find_package(Threads REQUIRED)

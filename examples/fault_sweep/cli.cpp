@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "output_target.hpp"
+#include "printable.hpp"
 #include "swarmbot/experiment/scenario_flags.hpp"
 
 namespace swarmbot::fault_sweep {
@@ -44,7 +45,7 @@ const char* accepts(std::string_view flag) {
 CliResult fail(std::string_view flag, const std::string& problem) {
     return CliResult{std::nullopt, std::string(flag) + ": " + problem + "; expected " + accepts(flag)};
 }
-CliResult bad_value(std::string_view flag, const std::string& value) { return fail(flag, "'" + value + "' is not valid"); }
+CliResult bad_value(std::string_view flag, const std::string& value) { return fail(flag, programs::quoted(value) + " is not valid"); }
 
 bool is_known_flag(const std::string& a) {
     if (a == "-h" || a == "--help") return true;
@@ -71,7 +72,7 @@ CliResult from_parse_error(const CLI::ParseError& e, const std::vector<std::stri
             }
             if (!args[i].empty() && args[i][0] == '-')
                 return CliResult{std::nullopt, args[i] + ": unknown option; see fault_sweep --help"};
-            return CliResult{std::nullopt, "'" + args[i] + "': unexpected argument; fault_sweep takes no positional "
+            return CliResult{std::nullopt, programs::quoted(args[i]) + ": unexpected argument; fault_sweep takes no positional "
                                                            "arguments; see fault_sweep --help"};
         }
     }

@@ -105,6 +105,8 @@ TEST_CASE("fault_sweep cli: each bad argument exits 2 with one line naming it, a
         {{"--json", dir.file("no\nsuch\rdir/out.json")}, "--json"},  // control bytes shown as \xNN: one line
         {{"--bogus"}, "--bogus"},
         {{"--trials", "2", "stray"}, "stray"},
+        {{"--trials", "2", "st\nray"}, "st\\x0aray"},            // a stray argument with a control byte: one line
+        {{"--trials", "1\n2"}, "--trials"},                      // a bad value with a control byte: one line
     };
     for (const auto& [args, named] : cases) hc_test::check_usage_error(exe, "fault_sweep", args, named);
     CHECK(dir.entries().empty());

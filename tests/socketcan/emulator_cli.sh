@@ -8,6 +8,7 @@ prog="$1"
 expect 2 "--can" 
 expect 2 "--hill-slope" --can vcan0 --hill-slope 60
 expect 2 "--hill-slope" --can vcan0 --hill-slope nan
+expect 2 "--hill-slope" --can vcan0 --hill-slope "$(printf '3\n0')"  # a control byte in the value: still one line
 expect 2 "--hill-angle" --can vcan0 --hill-angle 90
 expect 2 "--seed" --can vcan0 --seed x
 expect 2 "--time-limit" --can vcan0 --time-limit 0

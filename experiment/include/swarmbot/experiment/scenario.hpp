@@ -14,6 +14,7 @@
 #include "swarmbot/hal/mock/mock.hpp"
 #include "swarmbot/refinements.hpp"
 #include "swarmbot/strategies.hpp"
+#include "swarmbot/units.hpp"
 
 namespace swarmbot::experiment {
 
@@ -147,7 +148,7 @@ inline ArenaLayout arena_layout(const mock::WorldParams& defaults, double slope_
     const double light_gap = defaults.arena_length - defaults.light.x;  // light to the far wall
     ArenaLayout lay{defaults.hill.position, defaults.light.x, defaults.arena_length};
     if (slope_deg <= 0.0) return lay;
-    constexpr double deg = 3.14159265358979323846 / 180.0;
+    constexpr double deg = pi_d / 180.0;
     const double a = folded_hill_angle_deg(angle_deg) * deg;
     const double c = std::cos(a), s = std::sin(a);
     const mock::HillParams& h = defaults.hill;

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "swarmbot/experiment/printable_text.hpp"
 #include "swarmbot/experiment/scenario.hpp"
 #include "swarmbot/hal/mock/validation.hpp"
 
@@ -57,7 +58,7 @@ inline std::optional<std::uint64_t> parse_flag_integer(std::string_view s, std::
 }
 
 inline std::string bad_flag_value(std::string_view flag, std::string_view value) {
-    return std::string(flag) + ": '" + std::string(value) + "' is not valid; expected " + scenario_flag_accepts(flag);
+    return std::string(flag) + ": " + quoted_text(value) + " is not valid; expected " + scenario_flag_accepts(flag);
 }
 
 // Sets the scenario field of `flag` from `value`: nullopt on success, else the one-line error.

@@ -17,6 +17,7 @@
 #include "swarmbot/experiment/validity.hpp"
 #include "swarmbot/hal/mock/mock.hpp"
 #include "swarmbot/parameter_table.hpp"
+#include "swarmbot/units.hpp"
 
 namespace swarmbot::experiment {
 
@@ -90,7 +91,7 @@ public:
 
     // Ticks a trial may last: its time limit at 10 Hz.
     static std::uint64_t tick_limit(const Scenario& sc) {
-        return static_cast<std::uint64_t>(std::ceil(sc.time_limit_s / 0.1 - 1e-9));
+        return static_cast<std::uint64_t>(std::ceil(sc.time_limit_s / control_period - 1e-9));
     }
 
     // The record of a trial whose world could not be created.

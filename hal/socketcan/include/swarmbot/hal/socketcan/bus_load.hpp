@@ -14,6 +14,7 @@
 
 #include "swarmbot/hal.hpp"
 #include "swarmbot/hal/socketcan/protocol.hpp"
+#include "swarmbot/units.hpp"
 
 namespace swarmbot::socketcan {
 
@@ -52,7 +53,7 @@ constexpr BusLoad bus_load_per_tick(std::size_t blobs) {
 }
 
 inline constexpr double can_bitrate_bps = 1e6;
-inline constexpr double tick_period_s = 0.1;
+inline constexpr double tick_period_s = control_period;
 inline constexpr double bus_load_goal = 0.05;  // at most 5% of the bus per robot at 10 Hz
 static_assert(bus_load_per_tick(max_blobs).load_worst(can_bitrate_bps, tick_period_s) <= bus_load_goal,
               "the s-bot protocol exceeds its bus-load budget");

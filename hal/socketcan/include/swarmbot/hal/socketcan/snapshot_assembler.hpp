@@ -26,11 +26,12 @@
 #include "swarmbot/hal.hpp"
 #include "swarmbot/hal/socketcan/board_tick.hpp"
 #include "swarmbot/hal/socketcan/codec.hpp"
+#include "swarmbot/units.hpp"
 
 namespace swarmbot::socketcan {
 
 struct AssemblerConfig {
-    float tick_period_s = 0.1f;          // one read cycle (10 Hz on the s-bot)
+    float tick_period_s = static_cast<float>(control_period);  // one read cycle (10 Hz on the s-bot)
     // A device whose latest good data is this many cycles old or older is stale: with the
     // default 3 at 10 Hz, a device silent for 0.3 s takes the controller to its safe stop.
     std::uint32_t stale_limit_ticks = 3;
