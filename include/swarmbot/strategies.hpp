@@ -63,7 +63,7 @@ struct ConnectedPhototaxisAfterWait {
     using nodes = hsm::type_list<hsm::leaf<ConnectedPhototaxis<X, BaseRole>>>;
     template <class Control>
     static void leave_wait(ControlContext&, Control& ctl) {
-        ctl.template transit<ConnectedPhototaxis<X, BaseRole>>();
+        hsm::transit<ConnectedPhototaxis<X, BaseRole>>(ctl);
     }
 };
 
@@ -83,9 +83,9 @@ struct CoordinationAfterWait {
     template <class Control>
     static void leave_wait(ControlContext& c, Control& ctl) {
         if (c.memory.seeded) {
-            ctl.template transit<LeadResponsivePhototaxis<X>>();
+            hsm::transit<LeadResponsivePhototaxis<X>>(ctl);
         } else {
-            ctl.template transit<FollowerResponsivePhototaxis<X>>();
+            hsm::transit<FollowerResponsivePhototaxis<X>>(ctl);
         }
     }
 };

@@ -113,7 +113,7 @@ void observe(CanSocket& s, Seen& seen, const Options& o) {
         ++seen.observed;
         if (f.extended || message_index(f.id) == message_count) continue;
         if (f.id == spec(Msg::status_traction).id && f.len == spec(Msg::status_traction).dlc) {
-            const auto t = static_cast<std::uint16_t>(get_raw(f, sig(Msg::status_traction, 0)));
+            const auto t = static_cast<std::uint16_t>(get_raw(f, sig(Msg::status_traction, "Tick")));
             if (!seen.have_tick || t != seen.tick) seen.new_tick = true;
             seen.tick = t;
             seen.have_tick = true;

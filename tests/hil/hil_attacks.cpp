@@ -210,8 +210,8 @@ void await_host_tick(const char* interface, std::uint16_t tick) {
     while (now_ms() < deadline) {
         Frame fr;
         if (s.receive(fr, 100).kind != RxKind::frame || fr.len != spec(Msg::host_status).dlc) continue;
-        const auto state = static_cast<HostState>(get_raw(fr, sig(Msg::host_status, 1)));
-        if (state == HostState::active && get_raw(fr, sig(Msg::host_status, 0)) >= tick) return;
+        const auto state = static_cast<HostState>(get_raw(fr, sig(Msg::host_status, "HostState")));
+        if (state == HostState::active && get_raw(fr, sig(Msg::host_status, "HostTick")) >= tick) return;
     }
     FAIL("no host answered tick " << tick << " on " << interface << " within 30 s");
 }

@@ -165,7 +165,7 @@ TEST_CASE("HIL 4: malformed frames injected with cansend are counted and ignored
 
     // Injected from the command line, as a broken or foreign node would send them.
     Frame range = encode_traction_speed(0.0f, 0.0f);
-    set_raw(range, sig(Msg::traction_speed, 0), 0x7FFF);  // 3.2767 m/s > 0.5, with a right CRC
+    set_raw(range, sig(Msg::traction_speed, "LeftSpeed"), 0x7FFF);  // 3.2767 m/s > 0.5, with a right CRC
     seal(range, spec(Msg::traction_speed), 1);
     Frame bad_crc = encode_traction_speed(0.1f, 0.1f);
     seal(bad_crc, spec(Msg::traction_speed), 1);

@@ -87,8 +87,8 @@ void watch(std::array<CanSocket, robots>& s, std::array<HostStatusLog, robots>& 
             while (s[k].receive(f, 0).kind == RxKind::frame) {
                 any = true;
                 if (f.id != spec(Msg::host_status).id || f.len != spec(Msg::host_status).dlc) continue;
-                logs[k].entries.push_back({now_ms(), static_cast<std::uint16_t>(get_raw(f, sig(Msg::host_status, 0))),
-                                           static_cast<HostState>(get_raw(f, sig(Msg::host_status, 1)))});
+                logs[k].entries.push_back({now_ms(), static_cast<std::uint16_t>(get_raw(f, sig(Msg::host_status, "HostTick"))),
+                                           static_cast<HostState>(get_raw(f, sig(Msg::host_status, "HostState")))});
             }
         }
         if (!any) usleep(2000);

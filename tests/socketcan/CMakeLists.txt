@@ -52,3 +52,11 @@ if(TARGET sbot_monitor)
   add_test(NAME sbot_monitor_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/monitor_cli.sh $<TARGET_FILE:sbot_monitor>)
   set_tests_properties(sbot_monitor_cli PROPERTIES LABELS unit)
 endif()
+
+# Signals are addressed by name, looked up when the program is compiled: a name the table does
+# not have must not compile (the build of this target fails naming signal_not_in_table).
+add_executable(compile_fail_unknown_signal EXCLUDE_FROM_ALL compile_fail_unknown_signal.cpp)
+target_link_libraries(compile_fail_unknown_signal PRIVATE swarmbot::hal_socketcan)
+add_test(NAME compile_fail:unknown_signal
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target compile_fail_unknown_signal)
+set_tests_properties(compile_fail:unknown_signal PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "signal_not_in_table")

@@ -14,7 +14,7 @@ using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
 TEST_CASE("signals pack and unpack at any bit position, signed and unsigned", "[codec]") {
-    const SignalSpec& bearing_a = sig(Msg::camera_blob, 2);  // 13-bit signed at bit 6
+    const SignalSpec& bearing_a = sig(Msg::camera_blob, "BearingA");  // 13-bit signed at bit 6
     REQUIRE(bearing_a.name == "BearingA");
     Frame f = empty_frame(Msg::camera_blob);
     for (std::int64_t raw : {-3927, -1, 0, 1, 2047, 3927}) {
@@ -22,22 +22,22 @@ TEST_CASE("signals pack and unpack at any bit position, signed and unsigned", "[
         CHECK(get_raw(f, bearing_a) == raw);
     }
     // Neighbouring signals are untouched.
-    set_raw(f, sig(Msg::camera_blob, 1), 3);
-    set_raw(f, sig(Msg::camera_blob, 3), 2047);
+    set_raw(f, sig(Msg::camera_blob, "ColourA"), 3);
+    set_raw(f, sig(Msg::camera_blob, "DistanceA"), 2047);
     set_raw(f, bearing_a, -1);
-    CHECK(get_raw(f, sig(Msg::camera_blob, 1)) == 3);
-    CHECK(get_raw(f, sig(Msg::camera_blob, 3)) == 2047);
+    CHECK(get_raw(f, sig(Msg::camera_blob, "ColourA")) == 3);
+    CHECK(get_raw(f, sig(Msg::camera_blob, "DistanceA")) == 2047);
     CHECK(get_raw(f, bearing_a) == -1);
 }
 
 TEST_CASE("raw limits follow the physical ranges", "[codec]") {
-    const SignalSpec& left = sig(Msg::traction_cmd, 0);
+    const SignalSpec& left = sig(Msg::traction_cmd, "LeftSpeedCmd");
     CHECK(raw_min(left) == -5000);
     CHECK(raw_max(left) == 5000);
-    const SignalSpec& dist = sig(Msg::camera_blob, 3);
+    const SignalSpec& dist = sig(Msg::camera_blob, "DistanceA");
     CHECK(raw_max(dist) == 2000);
     CHECK(physical_from_raw(dist, raw_max(dist)) == Approx(0.6));
-    const SignalSpec& prox = sig(Msg::proximity_a, 0);
+    const SignalSpec& prox = sig(Msg::proximity_a, "Prox0");
     CHECK(raw_max(prox) == proximity_raw_max);
 }
 
@@ -133,7 +133,7 @@ TEST_CASE("classify rejects malformed frames by kind", "[codec]") {
     CHECK(classify(unknown).why == Malformed::unknown_id);
 
     Frame range = good;
-    set_raw(range, sig(Msg::traction_speed, 0), 6000);  // 0.6 m/s > 0.5
+    set_raw(range, sig(Msg::traction_speed, "LeftSpeed"), 6000);  // 0.6 m/s > 0.5
     CHECK(classify(range).why == Malformed::bad_crc);  // changed after sealing
     seal(range, spec(Msg::traction_speed), 3);
     CHECK(classify(range).why == Malformed::out_of_range);
@@ -149,7 +149,7 @@ TEST_CASE("classify rejects malformed frames by kind", "[codec]") {
     CHECK(classify(long_frame).why == Malformed::unsupported_format);
 
     Frame gripper = empty_frame(Msg::gripper_cmd);
-    set_raw(gripper, sig(Msg::gripper_cmd, 0), 3);  // no such gripper command
+    set_raw(gripper, sig(Msg::gripper_cmd, "GripperCmd"), 3);  // no such gripper command
     seal(gripper, spec(Msg::gripper_cmd), 0);
     CHECK(classify(gripper).why == Malformed::out_of_range);
 }

@@ -139,7 +139,7 @@ TEST_CASE("resolution: steps and ranges are the protocol's", "[socketcan][resolu
     CHECK(resolution::quantise_bearing(resolution::angle, pi) == Approx(-3.1415f).margin(1e-6));
     CHECK(resolution::quantise_bearing(resolution::angle, 3.14158f) == Approx(3.1415f).margin(1e-6));
     CHECK(resolution::quantise(resolution::blob_distance, 0.7f) == Approx(0.6f).margin(1e-6));
-    CHECK(raw_max(spec(Msg::turret_angle).signals[0]) == 31415);
+    CHECK(raw_max(sig(Msg::turret_angle, "TurretAngle")) == 31415);
     CHECK(raw_max(*find_signal(spec(Msg::camera_blob), "BearingA")) == 3926);
 }
 

@@ -107,7 +107,7 @@ TEST_CASE("malformed frames are counted per kind and ignored, values are kept an
     Frame unknown = good;
     unknown.id = 0x1AB;
     Frame out_of_range = good;
-    set_raw(out_of_range, sig(Msg::traction_speed, 0), -32000);
+    set_raw(out_of_range, sig(Msg::traction_speed, "LeftSpeed"), -32000);
     seal(out_of_range, spec(Msg::traction_speed), 1);
     Frame corrupted = good;
     corrupted.data[1] ^= 0x10;

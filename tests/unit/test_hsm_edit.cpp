@@ -29,13 +29,14 @@ struct A {
     template <class C>
     void update(Ctx& c, C& ctl) {
         c.trace += "uA";
-        if (c.go == 1) ctl.template transit<B>();
-        if (c.go == 2) ctl.template transit<P2>();
+        if (c.go == 1) hsm::transit<B>(ctl);
+        if (c.go == 2) hsm::transit<P2>(ctl);
     }
 };
 struct B {
     static constexpr const char* name = "B";
     using transitions = hsm::transitions<A>;
+    void enter(Ctx& c) { c.trace += "+B"; }  // an entry that requests nothing takes no Control
     template <class C>
     void update(Ctx& c, C& ctl) {
         c.trace += "uB";
@@ -112,7 +113,7 @@ TEST_CASE("a state that replaces another receives the transitions, queries and s
     c.go = 3;  // NewB's inherited update requests A
     m.update(c);
     CHECK(std::string(m.active_name()) == "A");
-    CHECK(c.trace == "uAuNewBuBuNewBuB");
+    CHECK(c.trace == "uA+BuNewBuBuNewBuB");  // NewB's entry is B's, inherited
     // The declared edge A -> B is drawn to NewB.
     bool a_to_new = false;
     for (const hsm::Edge& e : hsm::edges<M>()) a_to_new |= e.from == M::id_of<A> && e.to == M::id_of<NewB>;

@@ -25,8 +25,7 @@ struct FollowerAntiPhototaxis {
 
     std::uint64_t entered_at = 0;
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         entered_at = c.tick;
     }
 
@@ -37,17 +36,17 @@ struct FollowerAntiPhototaxis {
         behaviours::set_leds(c.command, Colour::green);
         if constexpr (X::refinements.has(Refinement::follower_goes_on_blue)) {
             if (uses<X>(c, Refinement::follower_goes_on_blue) && coordination::go_signalled(p, prm)) {
-                ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
+                hsm::transit<ConnectedPhototaxis<X, FollowerRole>>(ctl);
                 return;
             }
         }
         if (p.red.gripped_seen && p.green.gripped_seen) {
-            ctl.template transit<FollowerRotate<X>>();
+            hsm::transit<FollowerRotate<X>>(ctl);
             return;
         }
         if constexpr (X::refinements.has(Refinement::signal_timeout)) {
             if (coordination::signal_timed_out<X>(c, entered_at)) {
-                ctl.template transit<FollowerResponsivePhototaxis<X>>();
+                hsm::transit<FollowerResponsivePhototaxis<X>>(ctl);
                 return;
             }
         }

@@ -21,8 +21,7 @@ struct FollowerResponsivePhototaxis {
 
     coordination::HillMeasurement hill{};
 
-    template <class Control>
-    void enter(ControlContext&, Control&) {
+    void enter(ControlContext&) {
         hill.reset();
     }
 
@@ -35,15 +34,15 @@ struct FollowerResponsivePhototaxis {
         c.command.gripper = GripperCommand::hold;
         const bool go_first = uses<X>(c, Refinement::near_go_signal);
         if (go_first && coordination::go_signalled(p, c.params)) {
-            ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
+            hsm::transit<ConnectedPhototaxis<X, FollowerRole>>(ctl);
             return;
         }
         if (hill_confirmed || coordination::perceives_retreat<X>(c)) {
-            ctl.template transit<FollowerAntiPhototaxis<X>>();
+            hsm::transit<FollowerAntiPhototaxis<X>>(ctl);
             return;
         }
         if (!go_first && p.blue.seen) {
-            ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
+            hsm::transit<ConnectedPhototaxis<X, FollowerRole>>(ctl);
             return;
         }
         if (p.light_visible) {

@@ -30,8 +30,7 @@ struct FollowerRotate {
     int advance_ticks = 0;  // consecutive ticks reading "advance"
     std::uint64_t entered_at = 0;
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         moving = coordination::RotateInstruction::none;
         advance_ticks = 0;
         entered_at = c.tick;
@@ -44,19 +43,19 @@ struct FollowerRotate {
         const Parameters& prm = c.params;
         if constexpr (X::refinements.has(Refinement::follower_goes_on_blue)) {
             if (uses<X>(c, Refinement::follower_goes_on_blue) && coordination::go_signalled(p, prm)) {
-                ctl.template transit<ConnectedPhototaxis<X, FollowerRole>>();
+                hsm::transit<ConnectedPhototaxis<X, FollowerRole>>(ctl);
                 return;
             }
         }
         last = coordination::read_rotate_instruction(p);
         if (coordination::signal_timed_out<X>(c, entered_at)) {
-            ctl.template transit<FollowerResponsivePhototaxis<X>>();
+            hsm::transit<FollowerResponsivePhototaxis<X>>(ctl);
             return;
         }
         if (last == RotateInstruction::advance) {
             const int confirm = uses<X>(c, Refinement::advance_confirmation) ? prm.advance_confirm_ticks : 1;
             if (++advance_ticks >= confirm) {
-                ctl.template transit<FollowerResponsivePhototaxis<X>>();
+                hsm::transit<FollowerResponsivePhototaxis<X>>(ctl);
                 return;
             }
         } else {

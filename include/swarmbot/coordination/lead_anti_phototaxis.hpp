@@ -17,8 +17,7 @@ struct LeadAntiPhototaxis {
 
     std::uint64_t entered_at = 0;
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         entered_at = c.tick;
         ++c.memory.retreat_cycles;
     }
@@ -29,7 +28,7 @@ struct LeadAntiPhototaxis {
         const Parameters& prm = c.params;
         behaviours::set_leds(c.command, Colour::green);
         if (c.seconds_since(entered_at) >= prm.lead_retreat_duration) {
-            ctl.template transit<LeadRotate<X>>();
+            hsm::transit<LeadRotate<X>>(ctl);
             return;
         }
         steer_connected<X>(c, p.light_bearing + pi, prm.max_track_speed * prm.anti_phototaxis_speed_fraction);

@@ -23,8 +23,7 @@ struct LeadResponsivePhototaxis {
 
     coordination::HillMeasurement hill{};
 
-    template <class Control>
-    void enter(ControlContext&, Control&) {
+    void enter(ControlContext&) {
         hill.reset();
     }
 
@@ -58,7 +57,7 @@ private:
     void retreat_towards_followers(ControlContext& c, Control& ctl) {
         c.memory.hill_relative_to_light = wrap_angle(c.percepts.neighbour_bearing - c.percepts.light_bearing);
         c.memory.hill_remembered = true;
-        ctl.template transit<LeadAntiPhototaxis<X>>();
+        hsm::transit<LeadAntiPhototaxis<X>>(ctl);
     }
 
     // A confirmed hill: true when the verdict took a transition.
@@ -66,18 +65,18 @@ private:
     bool judge(ControlContext& c, Control& ctl, int confirm) {
         const Percepts& p = c.percepts;
         if (uses<X>(c, Refinement::lone_lead) && !p.neighbours_seen) {
-            ctl.template transit<ConnectedPhototaxis<X, LeadRole>>();
+            hsm::transit<ConnectedPhototaxis<X, LeadRole>>(ctl);
             return true;
         }
         const bool margin = uses<X>(c, Refinement::hill_decision_margin);
         switch (coordination::judge_orientation(hill, p.neighbour_bearing, c.params, margin, confirm)) {
             case coordination::Judgement::appropriate:
-                ctl.template transit<ConnectedPhototaxis<X, LeadRole>>();
+                hsm::transit<ConnectedPhototaxis<X, LeadRole>>(ctl);
                 return true;
             case coordination::Judgement::inappropriate:
                 c.memory.hill_remembered = true;
                 c.memory.hill_relative_to_light = wrap_angle(hill.uphill_bearing() - p.light_bearing);
-                ctl.template transit<LeadAntiPhototaxis<X>>();
+                hsm::transit<LeadAntiPhototaxis<X>>(ctl);
                 return true;
             case coordination::Judgement::undecided:
                 return false;  // measure on, driving on

@@ -25,8 +25,7 @@ struct LeadRotate {
     float last_error = 0.0f;  // for tests and logs
     std::uint64_t entered_at = 0;
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         entered_at = c.tick;
     }
 
@@ -35,7 +34,7 @@ struct LeadRotate {
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
         if (uses<X>(c, Refinement::lone_lead) && !p.neighbours_seen) {
-            ctl.template transit<LeadResponsivePhototaxis<X>>();
+            hsm::transit<LeadResponsivePhototaxis<X>>(ctl);
             return;
         }
         last_error = coordination::lead_rotation_error(p, c.memory);
@@ -45,7 +44,7 @@ struct LeadRotate {
                 const float hold = uses<X>(c, Refinement::connected_start_hold) ? prm.connected_start_hold : 0.0f;
                 c.memory.lead_drive_after = c.tick + static_cast<std::uint64_t>(ticks_of(hold + prm.lead_advance_delay, prm));
             }
-            ctl.template transit<LeadResponsivePhototaxis<X>>();
+            hsm::transit<LeadResponsivePhototaxis<X>>(ctl);
             return;
         }
         // Anti-clockwise rotation (error > 0) moves the lead, at the end opposite the followers,

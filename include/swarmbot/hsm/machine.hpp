@@ -7,7 +7,8 @@
 //   struct Heating {
 //       static constexpr const char* name = "Heating";          // required: diagrams and logs
 //       using transitions = hsm::transitions<Idle, Heating>;    // optional: the declared edges
-//       template <class Control> void enter(Ctx& ctx, Control& ctl);   // optional
+//       void enter(Ctx& ctx);                                          // optional, or:
+//       template <class Control> void enter(Ctx& ctx, Control& ctl);   //   one that may request
 //       template <class Control> void update(Ctx& ctx, Control& ctl);  // optional
 //       void exit(Ctx& ctx);                                           // optional
 //   };
@@ -17,7 +18,8 @@
 // transition, query and state<Heating>() addressed to Heating, so a variant needs no copy of the
 // states that lead to it.
 //
-// Inside enter/update a state requests a transition with `ctl.template transit<Idle>()`.
+// Inside enter/update a state requests a transition with `hsm::transit<Idle>(ctl)` (the same as
+// `ctl.template transit<Idle>()`).
 // Two compile-time checks guard every request: the target must be a state of this machine,
 // and it must be listed in the requesting state's `transitions`, so the printed diagram
 // (diagram.hpp) is exactly the set of transitions the code can take. `Control::has<S>` tells a
@@ -335,6 +337,8 @@ private:
             if constexpr (requires(Control<Machine, S>& c) { s.enter(ctx, c); }) {
                 Control<Machine, S> ctl{*this};
                 s.enter(ctx, ctl);
+            } else if constexpr (requires { s.enter(ctx); }) {
+                s.enter(ctx);
             }
         });
     }
@@ -456,6 +460,13 @@ public:
 private:
     M& machine_;
 };
+
+// Request a transition to To from a state's enter or update: transit<To>(ctl), with the checks of
+// Control::transit.
+template <class To, class C>
+void transit(C& ctl) {
+    ctl.template transit<To>();
+}
 
 // ---- declared transitions, as data (for diagrams and tests) ----
 struct Edge {

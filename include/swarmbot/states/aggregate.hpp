@@ -25,8 +25,7 @@ struct Aggregate {
     std::uint64_t last_company = 0;  // lonely_seed: the last tick red or green was seen
     std::uint64_t last_unblocked = 0;  // blocked_approach: the last tick not approaching red into an obstacle
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         last_company = c.tick;
         last_unblocked = c.tick;
     }
@@ -43,16 +42,16 @@ struct Aggregate {
         behaviours::align_tracks_with_turret(c.command, p, prm);
         const float speed = prm.max_track_speed * prm.approach_speed_fraction;
         if (p.red.close || (watch_blocked && c.seconds_since(last_unblocked) >= prm.blocked_approach_time)) {
-            ctl.template transit<SelfAssemble<X>>();
+            hsm::transit<SelfAssemble<X>>(ctl);
         } else if (p.red.far()) {
             behaviours::head_towards(c.command, p, prm, p.red.bearing, speed);
         } else if (p.green.close) {
             behaviours::stop_tracks(c.command);
-            if (c.rng.chance(prm.seed_probability)) ctl.template transit<AssemblySeed<X>>();
+            if (c.rng.chance(prm.seed_probability)) hsm::transit<AssemblySeed<X>>(ctl);
         } else if (p.green.far()) {
             behaviours::head_towards(c.command, p, prm, p.green.bearing, speed);
         } else if (uses<X>(c, Refinement::lonely_seed) && c.seconds_since(last_company) >= prm.lonely_aggregate_time) {
-            ctl.template transit<AssemblySeed<X>>();
+            hsm::transit<AssemblySeed<X>>(ctl);
         } else {
             walk.step(c.command, c.rng, prm, speed);
         }

@@ -20,8 +20,7 @@ struct AntiPhototaxis {
     std::uint64_t entered_at = 0;
     bool paused = false;  // for tests and logs: the last tick paused for an obstacle
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         entered_at = c.tick;
         paused = false;
     }
@@ -32,7 +31,7 @@ struct AntiPhototaxis {
         const Parameters& prm = c.params;
         behaviours::set_leds(c.command, Colour::green);
         if (c.seconds_since(entered_at) >= prm.anti_phototaxis_duration) {
-            ctl.template transit<Aggregate<X>>();
+            hsm::transit<Aggregate<X>>(ctl);
             return;
         }
         behaviours::align_tracks_with_turret(c.command, p, prm);

@@ -22,8 +22,7 @@ struct AssemblySeed {
 
     std::uint64_t entered_at = 0;
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         entered_at = c.tick;
         c.memory.seeded = false;
         c.memory.gave_up_assembly = false;
@@ -37,10 +36,10 @@ struct AssemblySeed {
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
         const float elapsed = c.seconds_since(entered_at);
-        if (c.percepts.red.seen && competing_red(c, elapsed)) ctl.template transit<Aggregate<X>>();
+        if (c.percepts.red.seen && competing_red(c, elapsed)) hsm::transit<Aggregate<X>>(ctl);
         if (!ctl.transition_requested() && elapsed >= prm.seed_timeout) {
             c.memory.seeded = true;
-            ctl.template transit<Wait<X>>();
+            hsm::transit<Wait<X>>(ctl);
         }
     }
 

@@ -25,12 +25,12 @@ struct AvoidObstacle {
         const ToppleRisk risk = topple_risk<X>(c);
         if constexpr (X::refinements.has(Refinement::avoid_retreats) && Control::template has<AntiPhototaxis<X>>) {
             if (uses<X>(c, Refinement::avoid_retreats) && risk == ToppleRisk::danger) {
-                ctl.template transit<AntiPhototaxis<X>>();
+                hsm::transit<AntiPhototaxis<X>>(ctl);
                 return;
             }
         }
         if (!p.obstacle) {
-            ctl.template transit<IndependentPhototaxis<X>>();
+            hsm::transit<IndependentPhototaxis<X>>(ctl);
             return;
         }
         behaviours::align_tracks_with_turret(c.command, p, c.params);

@@ -25,12 +25,12 @@ struct IndependentPhototaxis {
         constexpr bool self_assembly = Control::template has<AntiPhototaxis<X>>;
         if constexpr (self_assembly) {
             if (risk == ToppleRisk::danger || p.red.seen || p.green.seen) {
-                ctl.template transit<AntiPhototaxis<X>>();
+                hsm::transit<AntiPhototaxis<X>>(ctl);
                 return;
             }
         }
         if (p.obstacle) {
-            ctl.template transit<AvoidObstacle<X>>();
+            hsm::transit<AvoidObstacle<X>>(ctl);
             return;
         }
         behaviours::align_tracks_with_turret(c.command, p, c.params);

@@ -49,8 +49,7 @@ struct SelfAssemble {
         return uses<X>(c, Refinement::linear_invitation) ? linear_self_assembly_weights : self_assembly_weights;
     }
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         closing_ticks = -1;
         ticks_since_red_beside = long_ago;
         pressing_ticks = 0;
@@ -79,7 +78,7 @@ struct SelfAssemble {
             behaviours::stop_tracks(c.command);
             c.memory.seeded = true;
             c.memory.gave_up_assembly = true;
-            ctl.template transit<Wait<X>>();
+            hsm::transit<Wait<X>>(ctl);
             return;
         }
         const float speed = prm.max_track_speed * prm.self_assemble_speed_fraction;
@@ -112,7 +111,7 @@ private:
         const Parameters& prm = c.params;
         behaviours::stop_tracks(c.command);
         if (p.gripper.connected) {
-            ctl.template transit<Wait<X>>();
+            hsm::transit<Wait<X>>(ctl);
             return;
         }
         const bool closed_on_nothing = p.gripper.aperture <= prm.gripper_empty_aperture;

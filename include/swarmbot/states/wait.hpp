@@ -32,8 +32,7 @@ struct Wait {
     int shared_ticks = 0;
     int release_ticks = 0;
 
-    template <class Control>
-    void enter(ControlContext& c, Control&) {
+    void enter(ControlContext& c) {
         entered_at = c.tick;
         shared_ticks = 0;
         release_ticks = 0;
@@ -60,13 +59,13 @@ struct Wait {
             if (uses<X>(c, Refinement::lone_seed_rejoins) && c.memory.seeded && !c.memory.gave_up_assembly && c.alone() &&
                 p.red.seen) {
                 c.memory.seeded = false;
-                ctl.template transit<Aggregate<X>>();
+                hsm::transit<Aggregate<X>>(ctl);
                 return;
             }
         }
         if constexpr (X::refinements.has(Refinement::branch_release)) {
             if (uses<X>(c, Refinement::branch_release) && lets_go(c, p)) {
-                ctl.template transit<SelfAssemble<X>>();
+                hsm::transit<SelfAssemble<X>>(ctl);
                 return;
             }
         }

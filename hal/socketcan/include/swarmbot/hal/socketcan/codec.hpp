@@ -91,18 +91,26 @@ using resolution::decoded_bearing;
 // quantises its readings and commands with: the values a controller sees over CAN are those it
 // sees in-process, bit for bit.
 namespace detail {
-constexpr bool scaled_as(Msg m, std::size_t i, const resolution::FixedPoint& fp) { return scaling(spec(m).signals[i]) == fp; }
+consteval bool scaled_as(Msg m, std::string_view name, const resolution::FixedPoint& fp) {
+    return scaling(spec(m).signals[checked_signal_no(m, name)]) == fp;
+}
 }  // namespace detail
-static_assert(detail::scaled_as(Msg::traction_cmd, 0, resolution::track_speed) && detail::scaled_as(Msg::traction_cmd, 1, resolution::track_speed));
-static_assert(detail::scaled_as(Msg::turret_cmd, 0, resolution::turret_rate));
-static_assert(detail::scaled_as(Msg::traction_speed, 0, resolution::track_speed) && detail::scaled_as(Msg::traction_speed, 1, resolution::track_speed));
-static_assert(detail::scaled_as(Msg::turret_angle, 0, resolution::angle));
-static_assert(detail::scaled_as(Msg::gripper_state, 0, resolution::aperture));
-static_assert(detail::scaled_as(Msg::proximity_a, 0, resolution::proximity) && detail::scaled_as(Msg::proximity_d, 2, resolution::proximity));
-static_assert(detail::scaled_as(Msg::imu_accel, 0, resolution::acceleration) && detail::scaled_as(Msg::imu_accel, 2, resolution::acceleration));
-static_assert(detail::scaled_as(Msg::camera_light, 0, resolution::angle));
-static_assert(detail::scaled_as(Msg::camera_blob, 2, resolution::blob_bearing) && detail::scaled_as(Msg::camera_blob, 3, resolution::blob_distance));
-static_assert(detail::scaled_as(Msg::camera_blob, 5, resolution::blob_bearing) && detail::scaled_as(Msg::camera_blob, 6, resolution::blob_distance));
+static_assert(detail::scaled_as(Msg::traction_cmd, "LeftSpeedCmd", resolution::track_speed) &&
+              detail::scaled_as(Msg::traction_cmd, "RightSpeedCmd", resolution::track_speed));
+static_assert(detail::scaled_as(Msg::turret_cmd, "TurretRotationCmd", resolution::turret_rate));
+static_assert(detail::scaled_as(Msg::traction_speed, "LeftSpeed", resolution::track_speed) &&
+              detail::scaled_as(Msg::traction_speed, "RightSpeed", resolution::track_speed));
+static_assert(detail::scaled_as(Msg::turret_angle, "TurretAngle", resolution::angle));
+static_assert(detail::scaled_as(Msg::gripper_state, "Aperture", resolution::aperture));
+static_assert(detail::scaled_as(Msg::proximity_a, "Prox0", resolution::proximity) &&
+              detail::scaled_as(Msg::proximity_d, "Prox14", resolution::proximity));
+static_assert(detail::scaled_as(Msg::imu_accel, "AccelX", resolution::acceleration) &&
+              detail::scaled_as(Msg::imu_accel, "AccelZ", resolution::acceleration));
+static_assert(detail::scaled_as(Msg::camera_light, "LightBearing", resolution::angle));
+static_assert(detail::scaled_as(Msg::camera_blob, "BearingA", resolution::blob_bearing) &&
+              detail::scaled_as(Msg::camera_blob, "DistanceA", resolution::blob_distance));
+static_assert(detail::scaled_as(Msg::camera_blob, "BearingB", resolution::blob_bearing) &&
+              detail::scaled_as(Msg::camera_blob, "DistanceB", resolution::blob_distance));
 
 constexpr Frame empty_frame(Msg m) {
     Frame f{};
@@ -111,7 +119,36 @@ constexpr Frame empty_frame(Msg m) {
     return f;
 }
 
-inline const SignalSpec& sig(Msg m, std::size_t i) { return spec(m).signals[i]; }
+// The signal of message m called `name` (looked up when the program is compiled).
+consteval const SignalSpec& sig(Msg m, std::string_view name) { return spec(m).signals[detail::checked_signal_no(m, name)]; }
+// Message m's signal at index i: for the families of signal_run(), first + k.
+inline const SignalSpec& sig_at(Msg m, std::size_t i) { return spec(m).signals[i]; }
+
+// The families the codec walks by index (signal_run() checks their order in the table).
+namespace detail {
+inline constexpr std::size_t led_first = signal_run(Msg::led_cmd, std::array<std::string_view, led_count>{
+    "Led0", "Led1", "Led2", "Led3", "Led4", "Led5", "Led6", "Led7"});
+inline constexpr std::size_t accel_first = signal_run(Msg::imu_accel, std::array<std::string_view, 3>{"AccelX", "AccelY", "AccelZ"});
+inline constexpr std::size_t error_flag_first = signal_run(Msg::status_traction, std::array<std::string_view, 6>{
+    "ErrOverCurrent", "ErrOverTemperature", "ErrSensorFault", "ErrCommandTimeout", "ErrSupplyVoltage", "ErrInternal"});
+// Blob A's colour, bearing and distance, then blob B's, `blob_stride` rows on.
+inline constexpr std::size_t blob_first = signal_run(Msg::camera_blob, std::array<std::string_view, 6>{
+    "ColourA", "BearingA", "DistanceA", "ColourB", "BearingB", "DistanceB"});
+inline constexpr std::size_t blob_stride = 3;
+// Proximity part p's sensors 4p, 4p + 1, ... from the first row of its message.
+static_assert(signal_run(Msg::proximity_a, std::array<std::string_view, 4>{"Prox0", "Prox1", "Prox2", "Prox3"}) == 0 &&
+              signal_run(Msg::proximity_b, std::array<std::string_view, 4>{"Prox4", "Prox5", "Prox6", "Prox7"}) == 0 &&
+              signal_run(Msg::proximity_c, std::array<std::string_view, 4>{"Prox8", "Prox9", "Prox10", "Prox11"}) == 0 &&
+              signal_run(Msg::proximity_d, std::array<std::string_view, 3>{"Prox12", "Prox13", "Prox14"}) == 0);
+// Every board's status message has the same rows (board_status_signals).
+static_assert([] {
+    for (std::size_t d = 0; d < board_count; ++d)
+        if (spec(static_cast<Msg>(static_cast<std::size_t>(Msg::status_traction) + d)).signals.data() !=
+            spec(Msg::status_traction).signals.data())
+            return false;
+    return true;
+}());
+}  // namespace detail
 
 // ---- host -> boards: commands --------------------------------------------------------------------
 // waiting and stalled: in lockstep, no whole board tick arrived since HostTick (the one answered
@@ -144,10 +181,9 @@ struct HostReport {
 };
 
 namespace detail {
-constexpr std::size_t host_status_flag_signal = 2;  // SeenForeignHost, then the other Seen* flags
-inline constexpr std::size_t host_active_state_signal = signal_index(spec(Msg::host_status), "ActiveState");
-inline constexpr std::size_t host_strategy_signal = signal_index(spec(Msg::host_status), "Strategy");
-static_assert(host_active_state_signal != no_signal && host_strategy_signal != no_signal);
+// The Seen* flags, in the order of their HostFlag bits.
+inline constexpr std::size_t host_status_flag_signal = signal_run(Msg::host_status, std::array<std::string_view, 6>{
+    "SeenForeignHost", "SeenBoardConflict", "SeenInvalidFrames", "SeenRxOverflow", "SeenForgedFrames", "SeenBoardRestart"});
 inline std::uint32_t host_mac(const MacKey& key, std::uint16_t tick, const CommandFrames& f) {
     const std::array<const Frame*, command_frame_count> p{&f[0], &f[1], &f[2], &f[3], &f[4]};
     return tick_mac(key, MacDomain::host, tick, p);
@@ -159,21 +195,21 @@ inline CommandFrames encode_commands(const ActuatorCommands& c, std::uint16_t ho
                                      const MacKey* key = nullptr, HostReport report = {}) {
     CommandFrames out{};
     Frame& t = out[0] = empty_frame(Msg::traction_cmd);
-    set_physical(t, sig(Msg::traction_cmd, 0), c.left_track_speed);
-    set_physical(t, sig(Msg::traction_cmd, 1), c.right_track_speed);
+    set_physical(t, sig(Msg::traction_cmd, "LeftSpeedCmd"), c.left_track_speed);
+    set_physical(t, sig(Msg::traction_cmd, "RightSpeedCmd"), c.right_track_speed);
     Frame& r = out[1] = empty_frame(Msg::turret_cmd);
-    set_physical(r, sig(Msg::turret_cmd, 0), c.turret_rotation_speed);
+    set_physical(r, sig(Msg::turret_cmd, "TurretRotationCmd"), c.turret_rotation_speed);
     Frame& g = out[2] = empty_frame(Msg::gripper_cmd);
-    set_raw(g, sig(Msg::gripper_cmd, 0), static_cast<std::int64_t>(resolution::reported_gripper(c.gripper)));
+    set_raw(g, sig(Msg::gripper_cmd, "GripperCmd"), static_cast<std::int64_t>(resolution::reported_gripper(c.gripper)));
     Frame& l = out[3] = empty_frame(Msg::led_cmd);
-    for (std::size_t i = 0; i < led_count; ++i) set_raw(l, sig(Msg::led_cmd, i), static_cast<std::int64_t>(c.leds[i]) & 3);
+    for (std::size_t i = 0; i < led_count; ++i) set_raw(l, sig_at(Msg::led_cmd, detail::led_first + i), static_cast<std::int64_t>(c.leds[i]) & 3);
     for (std::size_t i = 0; i < 4; ++i) seal(out[i], messages[i], host_tick);
     Frame& h = out[4] = empty_frame(Msg::host_status);
-    set_raw(h, sig(Msg::host_status, 0), host_tick);
-    set_raw(h, sig(Msg::host_status, 1), static_cast<std::int64_t>(state));
-    for (std::size_t b = 0; b < host_flag_count; ++b) set_raw(h, sig(Msg::host_status, detail::host_status_flag_signal + b), (flags >> b) & 1u);
-    set_raw(h, sig(Msg::host_status, detail::host_active_state_signal), report.active_state);
-    set_raw(h, sig(Msg::host_status, detail::host_strategy_signal), report.strategy);
+    set_raw(h, sig(Msg::host_status, "HostTick"), host_tick);
+    set_raw(h, sig(Msg::host_status, "HostState"), static_cast<std::int64_t>(state));
+    for (std::size_t b = 0; b < host_flag_count; ++b) set_raw(h, sig_at(Msg::host_status, detail::host_status_flag_signal + b), (flags >> b) & 1u);
+    set_raw(h, sig(Msg::host_status, "ActiveState"), report.active_state);
+    set_raw(h, sig(Msg::host_status, "Strategy"), report.strategy);
     if (key != nullptr) set_raw(h, *mac_signal(spec(Msg::host_status)), detail::host_mac(*key, host_tick, out));
     seal(h, spec(Msg::host_status), host_tick);
     return out;
@@ -258,14 +294,13 @@ public:
 
 private:
     CommandFeed feed_status(const Frame& f) {
-        const Msg m = Msg::host_status;
         HostMessage msg;
-        msg.tick = static_cast<std::uint16_t>(get_raw(f, sig(m, 0)));
-        msg.state = static_cast<HostState>(get_raw(f, sig(m, 1)));
+        msg.tick = static_cast<std::uint16_t>(get_raw(f, sig(Msg::host_status, "HostTick")));
+        msg.state = static_cast<HostState>(get_raw(f, sig(Msg::host_status, "HostState")));
         for (std::size_t b = 0; b < host_flag_count; ++b)
-            msg.flags = static_cast<std::uint8_t>(msg.flags | (get_raw(f, sig(m, detail::host_status_flag_signal + b)) << b));
-        msg.report.active_state = static_cast<std::uint8_t>(get_raw(f, sig(m, detail::host_active_state_signal)));
-        msg.report.strategy = static_cast<std::uint8_t>(get_raw(f, sig(m, detail::host_strategy_signal)));
+            msg.flags = static_cast<std::uint8_t>(msg.flags | (get_raw(f, sig_at(Msg::host_status, detail::host_status_flag_signal + b)) << b));
+        msg.report.active_state = static_cast<std::uint8_t>(get_raw(f, sig(Msg::host_status, "ActiveState")));
+        msg.report.strategy = static_cast<std::uint8_t>(get_raw(f, sig(Msg::host_status, "Strategy")));
         msg.complete = staged_mask_ == 0x0F && staged_counter_ == (msg.tick & 0x0F);
         for (std::size_t i = 0; i < 4; ++i) msg.frames[i] = staged_[i];
         msg.frames[4] = f;
@@ -311,11 +346,11 @@ private:
 
     static ActuatorCommands decode(const CommandFrames& f) {
         ActuatorCommands c;
-        c.left_track_speed = static_cast<float>(get_physical(f[0], sig(Msg::traction_cmd, 0)));
-        c.right_track_speed = static_cast<float>(get_physical(f[0], sig(Msg::traction_cmd, 1)));
-        c.turret_rotation_speed = static_cast<float>(get_physical(f[1], sig(Msg::turret_cmd, 0)));
-        c.gripper = static_cast<GripperCommand>(get_raw(f[2], sig(Msg::gripper_cmd, 0)));
-        for (std::size_t i = 0; i < led_count; ++i) c.leds[i] = static_cast<Colour>(get_raw(f[3], sig(Msg::led_cmd, i)));
+        c.left_track_speed = static_cast<float>(get_physical(f[0], sig(Msg::traction_cmd, "LeftSpeedCmd")));
+        c.right_track_speed = static_cast<float>(get_physical(f[0], sig(Msg::traction_cmd, "RightSpeedCmd")));
+        c.turret_rotation_speed = static_cast<float>(get_physical(f[1], sig(Msg::turret_cmd, "TurretRotationCmd")));
+        c.gripper = static_cast<GripperCommand>(get_raw(f[2], sig(Msg::gripper_cmd, "GripperCmd")));
+        for (std::size_t i = 0; i < led_count; ++i) c.leds[i] = static_cast<Colour>(get_raw(f[3], sig_at(Msg::led_cmd, detail::led_first + i)));
         return c;
     }
 
@@ -358,9 +393,9 @@ constexpr Msg status_msg(Device d) { return static_cast<Msg>(static_cast<unsigne
 inline Frame encode_status(Device d, std::uint16_t tick, BoardStatus s) {
     const Msg m = status_msg(d);
     Frame f = empty_frame(m);
-    set_raw(f, sig(m, 0), tick);
-    for (std::size_t b = 0; b < 6; ++b) set_raw(f, sig(m, 1 + b), (s.error_flags >> b) & 1u);
-    set_raw(f, sig(m, 7), static_cast<std::int64_t>(s.state) & 3);
+    set_raw(f, sig(Msg::status_traction, "Tick"), tick);
+    for (std::size_t b = 0; b < 6; ++b) set_raw(f, sig_at(m, detail::error_flag_first + b), (s.error_flags >> b) & 1u);
+    set_raw(f, sig(Msg::status_traction, "BoardState"), static_cast<std::int64_t>(s.state) & 3);
     seal(f, spec(m), tick);
     return f;
 }
@@ -368,20 +403,20 @@ inline Frame encode_status(Device d, std::uint16_t tick, BoardStatus s) {
 // The data encoders below leave the counter and the CRC to seal() (encode_sensor_frames does it).
 inline Frame encode_traction_speed(float left, float right) {
     Frame f = empty_frame(Msg::traction_speed);
-    set_physical(f, sig(Msg::traction_speed, 0), left);
-    set_physical(f, sig(Msg::traction_speed, 1), right);
+    set_physical(f, sig(Msg::traction_speed, "LeftSpeed"), left);
+    set_physical(f, sig(Msg::traction_speed, "RightSpeed"), right);
     return f;
 }
 inline Frame encode_turret_angle(float angle) {
     Frame f = empty_frame(Msg::turret_angle);
-    set_physical(f, sig(Msg::turret_angle, 0), wrap_angle(angle));
+    set_physical(f, sig(Msg::turret_angle, "TurretAngle"), wrap_angle(angle));
     return f;
 }
 inline Frame encode_gripper_state(const GripperReading& g) {
     Frame f = empty_frame(Msg::gripper_state);
-    set_physical(f, sig(Msg::gripper_state, 0), g.aperture);
-    set_raw(f, sig(Msg::gripper_state, 1), g.object_between_jaws ? 1 : 0);
-    set_raw(f, sig(Msg::gripper_state, 2), g.connected ? 1 : 0);
+    set_physical(f, sig(Msg::gripper_state, "Aperture"), g.aperture);
+    set_raw(f, sig(Msg::gripper_state, "ObjectBetweenJaws"), g.object_between_jaws ? 1 : 0);
+    set_raw(f, sig(Msg::gripper_state, "Connected"), g.connected ? 1 : 0);
     return f;
 }
 // Part p (0..3) of the proximity readings: sensors 4p .. min(4p+3, 14).
@@ -389,12 +424,12 @@ inline Frame encode_proximity(const std::array<std::uint16_t, proximity_sensor_c
     const Msg m = static_cast<Msg>(static_cast<unsigned>(Msg::proximity_a) + part);
     Frame f = empty_frame(m);
     const std::size_t sensors = part < 3 ? 4 : 3;
-    for (std::size_t i = 0; i < sensors; ++i) set_physical(f, sig(m, i), prox[4 * part + i]);
+    for (std::size_t i = 0; i < sensors; ++i) set_physical(f, sig_at(m, i), prox[4 * part + i]);
     return f;
 }
 inline Frame encode_imu(const Eigen::Vector3f& a) {
     Frame f = empty_frame(Msg::imu_accel);
-    for (int i = 0; i < 3; ++i) set_physical(f, sig(Msg::imu_accel, static_cast<std::size_t>(i)), a[i]);
+    for (int i = 0; i < 3; ++i) set_physical(f, sig_at(Msg::imu_accel, detail::accel_first + static_cast<std::size_t>(i)), a[i]);
     return f;
 }
 
@@ -407,18 +442,18 @@ inline std::size_t encode_camera(const CameraReading& cam, std::span<Frame, 1 + 
     for (std::size_t i = 0; i < cam.count && i < max_blobs; ++i)
         if (cam.blobs[i].colour != Colour::off) lit[n++] = &cam.blobs[i];
     Frame& light = out[0] = empty_frame(Msg::camera_light);
-    set_physical(light, sig(Msg::camera_light, 0), wrap_angle(cam.light_bearing));
-    set_raw(light, sig(Msg::camera_light, 1), cam.light_visible ? 1 : 0);
-    set_raw(light, sig(Msg::camera_light, 2), static_cast<std::int64_t>(n));
+    set_physical(light, sig(Msg::camera_light, "LightBearing"), wrap_angle(cam.light_bearing));
+    set_raw(light, sig(Msg::camera_light, "LightVisible"), cam.light_visible ? 1 : 0);
+    set_raw(light, sig(Msg::camera_light, "BlobCount"), static_cast<std::int64_t>(n));
     const std::size_t frames = (n + 1) / 2;
     for (std::size_t k = 0; k < frames; ++k) {
         Frame& f = out[1 + k] = empty_frame(Msg::camera_blob);
         for (std::size_t j = 0; j < 2; ++j) {
             const std::size_t b = 2 * k + j;
             if (b >= n) break;  // odd count: blob B of the last frame stays off
-            set_raw(f, sig(Msg::camera_blob, 1 + 3 * j), static_cast<std::int64_t>(lit[b]->colour) & 3);
-            set_physical(f, sig(Msg::camera_blob, 2 + 3 * j), wrap_angle(lit[b]->bearing));
-            set_physical(f, sig(Msg::camera_blob, 3 + 3 * j), lit[b]->distance);
+            set_raw(f, sig_at(Msg::camera_blob, detail::blob_first + detail::blob_stride * j), static_cast<std::int64_t>(lit[b]->colour) & 3);
+            set_physical(f, sig_at(Msg::camera_blob, detail::blob_first + 1 + detail::blob_stride * j), wrap_angle(lit[b]->bearing));
+            set_physical(f, sig_at(Msg::camera_blob, detail::blob_first + 2 + detail::blob_stride * j), lit[b]->distance);
         }
     }
     return 1 + frames;

@@ -339,6 +339,33 @@ constexpr std::size_t signal_index(const MessageSpec& m, std::string_view name) 
         if (m.signals[i].name == name) return i;
     return no_signal;
 }
+namespace detail {
+// Not constexpr: a compile-time lookup that reaches it does not compile (the name is not in the table).
+inline void signal_not_in_table() {}
+}  // namespace detail
+
+namespace detail {
+// signal_index() that does not compile when evaluated at compile time for a missing name (the
+// consteval functions below call it; clang 14 refuses consteval calls with their parameters).
+constexpr std::size_t checked_signal_no(Msg m, std::string_view name) {
+    const std::size_t i = signal_index(messages[static_cast<std::size_t>(m)], name);
+    if (i == no_signal) signal_not_in_table();
+    return i;
+}
+}  // namespace detail
+
+// The index of message m's signal called `name`, looked up when the program is compiled.
+consteval std::size_t signal_no(Msg m, std::string_view name) { return detail::checked_signal_no(m, name); }
+// The index of the first of `names`, which must be consecutive rows of message m in this order
+// (a family the codec walks by index: Led0..Led7, AccelX..AccelZ, the Seen* flags, ...).
+template <std::size_t N>
+consteval std::size_t signal_run(Msg m, const std::array<std::string_view, N>& names) {
+    const std::size_t first = detail::checked_signal_no(m, names[0]);
+    for (std::size_t k = 0; k < N; ++k)
+        if (detail::checked_signal_no(m, names[k]) != first + k) detail::signal_not_in_table();
+    return first;
+}
+
 // The message's signal called `name`, or nullptr.
 inline const SignalSpec* find_signal(const MessageSpec& m, std::string_view name) {
     const std::size_t i = signal_index(m, name);
