@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <utility>
 
 #include "swarmbot/hsm/type_list.hpp"
 #include "swarmbot/refinements.hpp"
@@ -66,7 +67,7 @@ struct StrategySet {
     // if there is none.
     template <class F>
     static bool with(std::string_view name, F&& f) {
-        return ((name == std::string_view{S::name} ? (f.template operator()<S>(), true) : false) || ...);
+        return with_index(index_of(name), std::forward<F>(f));
     }
 
     // Call f.template operator()<Member>() for the member at position `index`; false, calling

@@ -4,8 +4,10 @@
 // <swarmbot/hal/socketcan/...> for those).
 
 #include "swarmbot/accelerometer_noise.hpp"
+#include "swarmbot/alone.hpp"
 #include "swarmbot/angles.hpp"
 #include "swarmbot/behaviours.hpp"
+#include "swarmbot/connected_steering.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/controller.hpp"
 #include "swarmbot/hal.hpp"

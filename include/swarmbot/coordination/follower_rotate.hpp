@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "swarmbot/behaviours.hpp"
+#include "swarmbot/connected_steering.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/coordination/forward.hpp"
 #include "swarmbot/coordination/signals.hpp"

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include "swarmbot/behaviours.hpp"
+#include "swarmbot/connected_steering.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/coordination/forward.hpp"
 #include "swarmbot/coordination/hill_measurement.hpp"

@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "swarmbot/behaviours.hpp"
+#include "swarmbot/connected_steering.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/hsm/machine.hpp"
 #include "swarmbot/states/forward.hpp"

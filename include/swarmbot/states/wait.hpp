@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "swarmbot/behaviours.hpp"
+#include "swarmbot/alone.hpp"
 #include "swarmbot/control_context.hpp"
 #include "swarmbot/hsm/machine.hpp"
 #include "swarmbot/states/forward.hpp"
@@ -54,9 +55,9 @@ struct Wait {
         behaviours::invite_grips(c.command, invitation<X>(c), p, c.memory.invitation, c.params, c.tick, signal_grip);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
-        c.note_ring_contact();
+        note_ring_contact(c);
         if constexpr (X::refinements.has(Refinement::lone_seed_rejoins)) {
-            if (uses<X>(c, Refinement::lone_seed_rejoins) && c.memory.seeded && !c.memory.gave_up_assembly && c.alone() &&
+            if (uses<X>(c, Refinement::lone_seed_rejoins) && c.memory.seeded && !c.memory.gave_up_assembly && alone(c) &&
                 p.red.seen) {
                 c.memory.seeded = false;
                 hsm::transit<Aggregate<X>>(ctl);

@@ -26,18 +26,25 @@ inline constexpr StrategyId all_strategies[] = {StrategyId::independent, Strateg
 static_assert(std::size(all_strategies) == RefinedStrategies::size && RefinedStrategies::size == StudyStrategies::size);
 static_assert(
     [] {
-        constexpr const char* ids[] = {"independent", "basic", "preemptive", "coordination"};  // the enum's order
-        for (std::size_t i = 0; i < std::size(ids); ++i)
-            if (RefinedStrategies::index_of(ids[i]) != i || StudyStrategies::index_of(ids[i]) != i) return false;
+        for (std::size_t i = 0; i < RefinedStrategies::size; ++i)
+            if (std::string_view{RefinedStrategies::names[i]} != StudyStrategies::names[i]) return false;
         return true;
     }(),
-    "StrategyId: the strategy sets list the strategies in another order");
+    "StrategyId: the two families list their strategies in another order");
+
 
 constexpr std::size_t strategy_index(StrategyId s) { return static_cast<std::size_t>(s); }
 
 constexpr const char* strategy_name(StrategyId s) {
     return strategy_index(s) < RefinedStrategies::size ? RefinedStrategies::names[strategy_index(s)] : "?";
 }
+
+// The enum's names are the sets' names (the enum is only their positions).
+static_assert(std::string_view{strategy_name(StrategyId::independent)} == "independent" &&
+                  std::string_view{strategy_name(StrategyId::basic)} == "basic" &&
+                  std::string_view{strategy_name(StrategyId::preemptive)} == "preemptive" &&
+                  std::string_view{strategy_name(StrategyId::coordination)} == "coordination",
+              "StrategyId: the enum's order is not the strategy sets' order");
 
 inline std::optional<StrategyId> parse_strategy(std::string_view name) {
     const std::size_t i = RefinedStrategies::index_of(name);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <optional>
 
 #include "swarmbot/hal/mock/geometry.hpp"
@@ -35,24 +36,25 @@ inline bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 inline bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
 inline bool probability(double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }
 inline bool inside_open(double v, double lo, double hi) { return std::isfinite(v) && v > lo && v < hi; }
-}  // namespace detail
 
-inline std::optional<WorldError> validate(const WorldParams& p) {
-    using namespace detail;
-    const char* positive_finite = "must be a positive finite number";
-    const char* non_negative_finite = "must be a finite number >= 0";
-    const char* finite_number = "must be a finite number";
-    const char* prob = "must be a probability in [0, 1]";
+inline constexpr const char* positive_finite = "must be a positive finite number";
+inline constexpr const char* non_negative_finite = "must be a finite number >= 0";
+inline constexpr const char* finite_number = "must be a finite number";
+inline constexpr const char* prob = "must be a probability in [0, 1]";
 
-    // Arena.
+// The arena.
+inline std::optional<WorldError> validate_arena(const WorldParams& p) {
     if (!positive(p.arena_length)) return WorldError{"arena_length", positive_finite};
     if (!positive(p.arena_width)) return WorldError{"arena_width", positive_finite};
     if (p.arena_length > max_arena_side) return WorldError{"arena_length", "exceeds max_arena_side (1000 m)"};
     if (p.arena_width > max_arena_side) return WorldError{"arena_width", "exceeds max_arena_side (1000 m)"};
     if (p.arena_length * p.arena_width > max_arena_area)
         return WorldError{"arena_length", "arena area exceeds max_arena_area (1e5 m^2)"};
+    return std::nullopt;
+}
 
-    // s-bot model (checked before the zones, which depend on the robot's size).
+// The s-bot model (checked before the zones, which depend on the robot's size).
+inline std::optional<WorldError> validate_sbot(const WorldParams& p) {
     const SbotParams& s = p.sbot;
     if (!positive(s.radius)) return WorldError{"sbot.radius", positive_finite};
     if (s.radius < 0.01 || s.radius > 1.0)
@@ -96,8 +98,11 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
     if (s.camera_range > 10.0) return WorldError{"sbot.camera_range", "must be at most 10 m (spatial grid cell size)"};
     if (!inside_open(s.proximity_half_angle_deg, 0.0, 90.0))
         return WorldError{"sbot.proximity_half_angle_deg", "must be in (0, 90)"};
+    return std::nullopt;
+}
 
-    // Start zone: inside the walls.
+// The start zone (inside the walls), the light and the target zone.
+inline std::optional<WorldError> validate_zones(const WorldParams& p) {
     const Zone& z = p.start_zone;
     if (!finite(z.centre.x)) return WorldError{"start_zone.centre.x", finite_number};
     if (!finite(z.centre.y)) return WorldError{"start_zone.centre.y", finite_number};
@@ -116,8 +121,11 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
     if (p.light.x == z.centre.x && p.light.y == z.centre.y)
         return WorldError{"light", "must differ from the start zone centre (the start->light axis is undefined)"};
     if (!positive(p.target_zone_radius)) return WorldError{"target_zone_radius", positive_finite};
+    return std::nullopt;
+}
 
-    // Hill.
+// The hill.
+inline std::optional<WorldError> validate_hill(const WorldParams& p) {
     const HillParams& h = p.hill;
     if (!(std::isfinite(h.slope_deg) && h.slope_deg >= 0.0 && h.slope_deg < 90.0))
         return WorldError{"hill.slope_deg", "must be in [0, 90)"};
@@ -127,23 +135,34 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
         return WorldError{"hill.height", "must be > 0 when hill.slope_deg > 0"};
     if (!non_negative(h.plateau_width)) return WorldError{"hill.plateau_width", non_negative_finite};
     if (!finite(h.position)) return WorldError{"hill.position", finite_number};
+    return std::nullopt;
+}
 
-    // Simulation.
+// The simulation's substeps and collision solver.
+inline std::optional<WorldError> validate_simulation(const WorldParams& p) {
     if (p.sim.substeps < 1 || p.sim.substeps > 100) return WorldError{"sim.substeps", "must be in [1, 100]"};
     if (p.sim.collision_iterations < 1 || p.sim.collision_iterations > 1000)
         return WorldError{"sim.collision_iterations", "must be in [1, 1000]"};
     if (!(std::isfinite(p.sim.collision_tolerance) && p.sim.collision_tolerance > 0.0 && p.sim.collision_tolerance <= 0.001))
         return WorldError{"sim.collision_tolerance", "must be in (0, 0.001] m"};
+    return std::nullopt;
+}
 
-    // Faults.
+// The injected faults.
+inline std::optional<WorldError> validate_faults(const WorldParams& p) {
     const FaultParams& f = p.faults;
     if (!probability(f.camera_miss_probability)) return WorldError{"faults.camera_miss_probability", prob};
     if (!non_negative(f.proximity_noise)) return WorldError{"faults.proximity_noise", non_negative_finite};
     if (!non_negative(f.accelerometer_noise_deg) || f.accelerometer_noise_deg >= 90.0)
         return WorldError{"faults.accelerometer_noise_deg", "must be a finite number in [0, 90)"};
     if (!probability(f.gripper_failure_probability)) return WorldError{"faults.gripper_failure_probability", prob};
+    return std::nullopt;
+}
 
-    // Robots.
+// The robots: how many, and that they fit where they are placed.
+inline std::optional<WorldError> validate_robots(const WorldParams& p) {
+    const Zone& z = p.start_zone;
+    const FaultParams& f = p.faults;
     if (!non_negative(p.placement_clearance)) return WorldError{"placement_clearance", non_negative_finite};
     if (p.robots > max_robots) return WorldError{"robots", "exceeds max_robots (100000)"};
     if (f.frozen_robot < -1 || (f.frozen_robot >= 0 && static_cast<std::size_t>(f.frozen_robot) >= p.robots))
@@ -155,6 +174,17 @@ inline std::optional<WorldError> validate(const WorldParams& p) {
     } else if (p.robots > placement_slots(p.arena_length, p.arena_width, pitch)) {
         return WorldError{"robots", "more robots than fit in the arena"};
     }
+    return std::nullopt;
+}
+
+}  // namespace detail
+
+// The first invalid value of p, in the order arena, s-bot, zones, hill, simulation, faults,
+// robots; nullopt when all are valid.
+inline std::optional<WorldError> validate(const WorldParams& p) {
+    for (auto check : {detail::validate_arena, detail::validate_sbot, detail::validate_zones, detail::validate_hill,
+                       detail::validate_simulation, detail::validate_faults, detail::validate_robots})
+        if (auto e = check(p)) return e;
     return std::nullopt;
 }
 
