@@ -13,8 +13,8 @@
 
 namespace swarmbot {
 
-// Memory that outlives a single state.
-struct Memory {
+// What self-assembly remembers across states: written by Assembly Seed, Self Assemble and Wait.
+struct AssemblyMemory {
     // Set when this s-bot stayed Assembly Seed until the timeout: in the connected
     // coordination strategy it continues as the lead s-bot; otherwise as a follower.
     bool seeded = false;
@@ -24,14 +24,25 @@ struct Memory {
     // Who has gripped this one since it last became a seed or assembled (linear_invitation,
     // branch_release). Reset by Assembly Seed and Self Assemble on entry.
     behaviours::GripInvitation invitation{};
-    // Lead s-bot: the remembered hill orientation, as the direction of steepest ascent measured
-    // relative to the bearing of the light (so it stays valid while the swarm-bot rotates).
+};
+
+// What the lead s-bot of connected coordination remembers across its states: written by its
+// Responsive Phototaxis, Anti Phototaxis and Rotate only.
+struct LeadMemory {
+    // The remembered hill orientation, as the direction of steepest ascent measured relative to
+    // the bearing of the light (so it stays valid while the swarm-bot rotates).
     bool hill_remembered = false;
     float hill_relative_to_light = 0.0f;
-    int retreat_cycles = 0;  // lead: how many retreat-and-rotate cycles it has started
-    // Lead: no driving in Responsive Phototaxis before this tick (lead_advance_delay).
-    std::uint64_t lead_drive_after = 0;
-    // connected_start_hold: a connected s-bot's track steering, across its states.
+    int retreat_cycles = 0;  // how many retreat-and-rotate cycles it has started
+    // No driving in Responsive Phototaxis before this tick (lead_advance_delay).
+    std::uint64_t drive_after = 0;
+};
+
+// Memory that outlives a single state, by who writes it.
+struct Memory {
+    AssemblyMemory assembly{};
+    LeadMemory lead{};
+    // connected_start_hold: a connected s-bot's track steering, across its states (steer_connected).
     behaviours::TrackSteering tracks{};
     // The accelerometer's noise, estimated every tick (Controller::tick) where a refinement reads it.
     AccelerometerNoise accelerometer_noise{};

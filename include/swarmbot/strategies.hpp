@@ -82,7 +82,7 @@ struct CoordinationAfterWait {
                        hsm::leaf<FollowerRotate<X>>, hsm::leaf<ConnectedPhototaxis<X, FollowerRole>>>>;
     template <class Control>
     static void leave_wait(ControlContext& c, Control& ctl) {
-        if (c.memory.seeded) {
+        if (c.memory.assembly.seeded) {
             hsm::transit<LeadResponsivePhototaxis<X>>(ctl);
         } else {
             hsm::transit<FollowerResponsivePhototaxis<X>>(ctl);

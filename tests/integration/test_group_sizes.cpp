@@ -138,7 +138,7 @@ ChainRun run_chain(std::size_t n, std::size_t lead, bool tail_first) {
         for (std::uint64_t f : run.first_retreat) all = all && f != never;
         if (all || w.toppled_count() > 0) break;
     }
-    run.lead_cycles = ctl[lead]->memory().retreat_cycles;
+    run.lead_cycles = ctl[lead]->memory().lead.retreat_cycles;
     run.toppled = w.toppled_count();
     return run;
 }

@@ -248,10 +248,10 @@ TEST_CASE("Assembly Seed: red and stationary, and with no red for 3 s -> Wait, r
     CHECK(h.command.left_track_speed == 0.0f);
     CHECK(h.command.right_track_speed == 0.0f);
     CHECK(h.in<AssemblySeed<B>>());
-    CHECK_FALSE(h.memory.seeded);
+    CHECK_FALSE(h.memory.assembly.seeded);
     h.step();
     CHECK(h.in<Wait<B>>());
-    CHECK(h.memory.seeded);
+    CHECK(h.memory.assembly.seeded);
 }
 
 TEST_CASE("Assembly Seed: two nearby seeds see each other's red within 3 s and both revert to Aggregate") {
@@ -273,8 +273,8 @@ TEST_CASE("Assembly Seed: two nearby seeds see each other's red within 3 s and b
     }
     CHECK(a.in<Aggregate<B>>());
     CHECK(b.in<Aggregate<B>>());
-    CHECK_FALSE(a.memory.seeded);
-    CHECK_FALSE(b.memory.seeded);
+    CHECK_FALSE(a.memory.assembly.seeded);
+    CHECK_FALSE(b.memory.assembly.seeded);
 }
 
 TEST_CASE("Assembly Seed: red appearing after the competing-seed window is an assembled s-bot") {
@@ -304,7 +304,7 @@ TEST_CASE("Assembly Seed: within 3 s, red that does not touch a seed nobody grip
     gripped.start_in<AssemblySeed<B>>();
     gripped.percepts = light_ahead();
     gripped.step(20);
-    gripped.memory.invitation.gripped_by_another = true;
+    gripped.memory.assembly.invitation.gripped_by_another = true;
     see(gripped.percepts.red, 0.3f, 0.25f);
     gripped.step();
     CHECK(gripped.in<AssemblySeed<B>>());
@@ -502,10 +502,10 @@ TEST_CASE("Self Assemble: no grip for self_assemble_give_up_time -> Wait, as a s
     h.step(give_up);  // ticks 0 .. give_up - 1: still trying
     REQUIRE(h.in<SelfAssemble<B>>());
     CHECK(h.command.left_track_speed > 0.0f);
-    CHECK_FALSE(h.memory.seeded);
+    CHECK_FALSE(h.memory.assembly.seeded);
     h.step();
     CHECK(h.in<Wait<B>>());
-    CHECK(h.memory.seeded);  // the lead, should connected coordination follow
+    CHECK(h.memory.assembly.seeded);  // the lead, should connected coordination follow
     h.step();
     CHECK(h.all_leds(Colour::red));  // invites grips, stationary
     CHECK(h.command.left_track_speed == 0.0f);
@@ -527,7 +527,7 @@ TEST_CASE("Self Assemble: a grip just before the give-up still counts") {
     h.percepts.gripper.connected = true;
     h.step();  // past the give-up time, but closing: the grip decides
     CHECK(h.in<Wait<B>>());
-    CHECK_FALSE(h.memory.seeded);
+    CHECK_FALSE(h.memory.assembly.seeded);
 }
 
 TEST_CASE("Self Assemble: a green s-bot between the jaws (nearer than the red one) is not gripped") {
@@ -573,7 +573,7 @@ TEST_CASE("Wait: red and stationary while any green is seen, -> Connected Photot
 
 TEST_CASE("Wait, our addition: a seed nobody joined that sees red goes back to Aggregate") {
     StateHarness<B> h;
-    h.memory.seeded = true;  // its Assembly Seed timeout expired
+    h.memory.assembly.seeded = true;  // its Assembly Seed timeout expired
     h.start_in<Wait<B>>();
     h.percepts = light_ahead();
     see(h.percepts.green, 2.0f, 0.45f);  // an s-bot still assembling: Wait holds
@@ -584,7 +584,7 @@ TEST_CASE("Wait, our addition: a seed nobody joined that sees red goes back to A
         CHECK(h.in<Wait<B>>());
         h.step();
         CHECK(h.in<Aggregate<B>>());
-        CHECK_FALSE(h.memory.seeded);
+        CHECK_FALSE(h.memory.assembly.seeded);
     }
     SECTION("an s-bot that grips it touches its ring: it stays") {
         h.percepts.attached_count = 1;
@@ -603,12 +603,12 @@ TEST_CASE("Wait, our addition: a seed nobody joined that sees red goes back to A
         CHECK(h.in<Aggregate<B>>());
     }
     SECTION("it gave up Self Assemble: it stays") {
-        h.memory.gave_up_assembly = true;
+        h.memory.assembly.gave_up_assembly = true;
         h.step(3 * alone);
         CHECK(h.in<Wait<B>>());
     }
     SECTION("an s-bot that assembled (not the seed): it stays") {
-        h.memory.seeded = false;
+        h.memory.assembly.seeded = false;
         h.step(3 * alone);
         CHECK(h.in<Wait<B>>());
     }
@@ -676,7 +676,7 @@ TEST_CASE("Connected Phototaxis alone (a seed nobody gripped): steers as a lone 
         CHECK(h.command.left_track_speed == 0.0f);
     }
     SECTION("an s-bot gripped it while it invited grips (linear): part of a swarm-bot") {
-        h.memory.invitation.gripped_by_another = true;
+        h.memory.assembly.invitation.gripped_by_another = true;
         h.percepts.neighbours_seen = true;  // the gripper's LEDs
         h.percepts.light_bearing = deg_to_rad(90.0f);
         h.step();

@@ -49,7 +49,7 @@ void follower_at(Percepts& p, float bearing) {
 
 TEST_CASE("Wait: the s-bot that seeded continues as the lead, any other as a follower") {
     StateHarness<C> lead, follower;
-    lead.memory.seeded = true;
+    lead.memory.assembly.seeded = true;
     lead.start_in<Wait<C>>();
     follower.start_in<Wait<C>>();
     lead.percepts = follower.percepts = light_ahead();
@@ -71,27 +71,27 @@ TEST_CASE("Wait: the s-bot that seeded continues as the lead, any other as a fol
 
 TEST_CASE("Wait, linear morphology: a seed that noted a grip is not alone, whatever touches it now") {
     StateHarness<C> h;
-    h.memory.seeded = true;
+    h.memory.assembly.seeded = true;
     h.start_in<Wait<C>>();
     h.percepts = light_ahead();
     see(h.percepts.green, 2.0f, 0.45f);
     see(h.percepts.red, 1.0f, 0.30f);  // the rear invitation of the s-bot that grips it
     SECTION("gripped: the follower's grip signal went dark, it still stays") {
-        h.memory.invitation.gripped_by_another = true;
+        h.memory.assembly.invitation.gripped_by_another = true;
         h.step(3 * h.params.alone_confirm_ticks);
         CHECK(h.in<Wait<C>>());
     }
     SECTION("nobody gripped it: Aggregate, and it is no longer the lead") {
         h.step(h.params.alone_confirm_ticks);
         CHECK(h.in<Aggregate<C>>());
-        CHECK_FALSE(h.memory.seeded);
+        CHECK_FALSE(h.memory.assembly.seeded);
     }
 }
 
 TEST_CASE("Lead Responsive Phototaxis: red, collective phototaxis with the tracks towards the light") {
     StateHarness<C> h;
     h.start_in<LeadResponsive>();
-    h.memory.invitation.gripped_by_another = true;  // a follower gripped it in Wait
+    h.memory.assembly.invitation.gripped_by_another = true;  // a follower gripped it in Wait
     h.percepts = light_ahead(0.5f);
     follower_at(h.percepts, pi);
     h.step();
@@ -110,7 +110,7 @@ TEST_CASE("Lead Responsive Phototaxis: hill met with the axis perpendicular to t
     REQUIRE(h.in<ConnectedPhototaxis<C, LeadRole>>());
     h.step();
     CHECK(h.all_leds(Colour::blue));
-    CHECK_FALSE(h.memory.hill_remembered);
+    CHECK_FALSE(h.memory.lead.hill_remembered);
     on_hill(h.percepts, deg_to_rad(80.0f));  // no further checks
     h.step(20);
     CHECK(h.in<ConnectedPhototaxis<C, LeadRole>>());
@@ -124,9 +124,9 @@ TEST_CASE("Lead Responsive Phototaxis: hill met badly oriented -> remember it re
     on_hill(h.percepts, deg_to_rad(5.0f));
     h.step();
     CHECK(h.in<LeadAntiPhototaxis<C>>());
-    CHECK(h.memory.hill_remembered);
-    CHECK(h.memory.hill_relative_to_light == Approx(deg_to_rad(-5.0f)).margin(1e-5));
-    CHECK(h.memory.retreat_cycles == 1);
+    CHECK(h.memory.lead.hill_remembered);
+    CHECK(h.memory.lead.hill_relative_to_light == Approx(deg_to_rad(-5.0f)).margin(1e-5));
+    CHECK(h.memory.lead.retreat_cycles == 1);
 }
 
 TEST_CASE("Responsive Phototaxis: a gentle hill counts once detected on hill_confirm_ticks ticks running, measured over them") {
@@ -178,7 +178,7 @@ TEST_CASE("Responsive Phototaxis: a gentle hill counts once detected on hill_con
         gentle(h.percepts, deg_to_rad(70.0f));
         h.step();
         REQUIRE(h.in<LeadAntiPhototaxis<C>>());
-        CHECK(h.memory.hill_relative_to_light == Approx(deg_to_rad(60.0f)).margin(1e-4));
+        CHECK(h.memory.lead.hill_relative_to_light == Approx(deg_to_rad(60.0f)).margin(1e-4));
     }
     SECTION("follower: retreats only on a confirmed hill") {
         StateHarness<C> h;
@@ -206,7 +206,7 @@ TEST_CASE("Lead Responsive Phototaxis: green perceived (a follower met the hill)
     see(h.percepts.green, deg_to_rad(100.0f), 0.07f);
     h.step();
     CHECK(h.in<LeadAntiPhototaxis<C>>());
-    CHECK(h.memory.hill_relative_to_light == Approx(deg_to_rad(100.0f) - 0.2f).margin(1e-5));
+    CHECK(h.memory.lead.hill_relative_to_light == Approx(deg_to_rad(100.0f) - 0.2f).margin(1e-5));
 }
 
 TEST_CASE("Lead Responsive Phototaxis: a neighbour still rotating (red and green) is not a retreat signal") {
@@ -239,9 +239,9 @@ TEST_CASE("Lead Rotate: turns anti-clockwise or clockwise as needed, green towar
     for (int sign : {+1, -1}) {
         StateHarness<C> h;
         h.start_in<LeadRotate<C>>();
-        h.memory.invitation.gripped_by_another = true;  // a follower gripped it in Wait
-        h.memory.hill_remembered = true;
-        h.memory.hill_relative_to_light = 0.0f;  // hill lies towards the light
+        h.memory.assembly.invitation.gripped_by_another = true;  // a follower gripped it in Wait
+        h.memory.lead.hill_remembered = true;
+        h.memory.lead.hill_relative_to_light = 0.0f;  // hill lies towards the light
         h.percepts = light_ahead(0.0f);
         // Followers should end up behind (bearing pi); they are 60 deg off that.
         h.percepts.neighbours_seen = true;
@@ -326,9 +326,9 @@ TEST_CASE("Follower Responsive Phototaxis: the gripped s-bot's own LEDs say retr
 TEST_CASE("Lead leaving Rotate: drives lead_advance_delay after its start hold, so the chain's far end starts with it") {
     StateHarness<C> h;
     h.start_in<LeadRotate<C>>();
-    h.memory.invitation.gripped_by_another = true;  // a follower gripped it in Wait
-    h.memory.hill_remembered = true;
-    h.memory.hill_relative_to_light = 0.0f;  // hill towards the light
+    h.memory.assembly.invitation.gripped_by_another = true;  // a follower gripped it in Wait
+    h.memory.lead.hill_remembered = true;
+    h.memory.lead.hill_relative_to_light = 0.0f;  // hill towards the light
     h.percepts = light_ahead(0.0f);
     follower_at(h.percepts, pi);  // followers behind, away from the hill: the axis is right
     h.step();
@@ -451,7 +451,7 @@ TEST_CASE("Linear morphology: the seed invites all round until gripped, then goe
     h.step(40);
     CHECK(h.in<Wait<C>>());
     CHECK(h.all_leds(Colour::off));
-    CHECK(h.memory.invitation.gripped_by_another);
+    CHECK(h.memory.assembly.invitation.gripped_by_another);
 }
 
 TEST_CASE("Linear morphology: an s-bot that grips invites only at its rear, signalling at its gripper at first") {

@@ -77,7 +77,7 @@ TEST_CASE("study Assembly Seed: 'If a red object is detected within 3 s of state
     later.start_in<AssemblySeed<B>>();
     later.step(31);  // ticks 0..30: the 3 s pass on the 31st
     CHECK(later.in<Wait<B>>());
-    CHECK(later.memory.seeded);
+    CHECK(later.memory.assembly.seeded);
 }
 
 TEST_CASE("study Wait: red LEDs all round, and no green seen -> Connected Phototaxis at once") {
@@ -89,7 +89,7 @@ TEST_CASE("study Wait: red LEDs all round, and no green seen -> Connected Photot
     h.step();
     CHECK(h.in<FollowerResponsivePhototaxis<B>>());
     StateHarness<B> seed;
-    seed.memory.seeded = true;
+    seed.memory.assembly.seeded = true;
     seed.start_in<Wait<B>>();
     seed.percepts = light_ahead();
     see(seed.percepts.green, 1.0f, 0.4f);
@@ -147,7 +147,7 @@ TEST_CASE("study lead Rotate: appropriate within the 20 deg tolerance ends it") 
     h.start_in<LeadRotate<B>>();
     h.percepts = light_ahead();
     h.percepts.neighbours_seen = true;
-    h.memory.hill_relative_to_light = 0.0f;                   // uphill towards the light
+    h.memory.lead.hill_relative_to_light = 0.0f;                   // uphill towards the light
     h.percepts.neighbour_bearing = pi + deg_to_rad(15.0f);    // axis 15 deg off the slope
     h.step();
     CHECK(h.in<LeadResponsivePhototaxis<B>>());

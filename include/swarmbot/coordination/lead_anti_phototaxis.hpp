@@ -20,7 +20,7 @@ struct LeadAntiPhototaxis {
 
     void enter(ControlContext& c) {
         entered_at = c.tick;
-        ++c.memory.retreat_cycles;
+        ++c.memory.lead.retreat_cycles;
     }
 
     template <class Control>

@@ -46,7 +46,7 @@ struct LeadResponsivePhototaxis {
         }
         if (p.light_visible) {
             // Leaving Rotate, it may wait for the chain's far end (lead_advance_delay).
-            const bool waiting = c.tick < c.memory.lead_drive_after;
+            const bool waiting = c.tick < c.memory.lead.drive_after;
             steer_connected<X>(c, p.light_bearing, waiting ? 0.0f : c.params.max_track_speed);
         } else {
             behaviours::stop_tracks(c.command);
@@ -56,8 +56,8 @@ struct LeadResponsivePhototaxis {
 private:
     template <class Control>
     void retreat_towards_followers(ControlContext& c, Control& ctl) {
-        c.memory.hill_relative_to_light = wrap_angle(c.percepts.neighbour_bearing - c.percepts.light_bearing);
-        c.memory.hill_remembered = true;
+        c.memory.lead.hill_relative_to_light = wrap_angle(c.percepts.neighbour_bearing - c.percepts.light_bearing);
+        c.memory.lead.hill_remembered = true;
         hsm::transit<LeadAntiPhototaxis<X>>(ctl);
     }
 
@@ -75,8 +75,8 @@ private:
                 hsm::transit<ConnectedPhototaxis<X, LeadRole>>(ctl);
                 return true;
             case coordination::Judgement::inappropriate:
-                c.memory.hill_remembered = true;
-                c.memory.hill_relative_to_light = wrap_angle(hill.uphill_bearing() - p.light_bearing);
+                c.memory.lead.hill_remembered = true;
+                c.memory.lead.hill_relative_to_light = wrap_angle(hill.uphill_bearing() - p.light_bearing);
                 hsm::transit<LeadAntiPhototaxis<X>>(ctl);
                 return true;
             case coordination::Judgement::undecided:

@@ -43,7 +43,7 @@ struct LeadRotate {
         if (std::fabs(last_error) <= stop || coordination::signal_timed_out<X>(c, entered_at)) {
             if (uses<X>(c, Refinement::lead_advance_delay)) {
                 const float hold = uses<X>(c, Refinement::connected_start_hold) ? prm.connected_start_hold : 0.0f;
-                c.memory.lead_drive_after = c.tick + static_cast<std::uint64_t>(ticks_of(hold + prm.lead_advance_delay, prm));
+                c.memory.lead.drive_after = c.tick + static_cast<std::uint64_t>(ticks_of(hold + prm.lead_advance_delay, prm));
             }
             hsm::transit<LeadResponsivePhototaxis<X>>(ctl);
             return;

@@ -66,7 +66,7 @@ inline RotateInstruction read_rotate_instruction(const Percepts& p) {
 // Lead, in Rotate: signed angle (turret frame) by which the swarm-bot must turn so that the
 // followers lie on the side away from the remembered hill (the lead then meets it first).
 inline float lead_rotation_error(const Percepts& p, const Memory& m) {
-    const float hill = p.light_bearing + m.hill_relative_to_light;  // remembered uphill direction now
+    const float hill = p.light_bearing + m.lead.hill_relative_to_light;  // remembered uphill direction now
     return wrap_angle(hill + pi - p.neighbour_bearing);
 }
 

@@ -24,21 +24,21 @@ struct AssemblySeed {
 
     void enter(ControlContext& c) {
         entered_at = c.tick;
-        c.memory.seeded = false;
-        c.memory.gave_up_assembly = false;
-        c.memory.invitation = behaviours::GripInvitation{};
+        c.memory.assembly.seeded = false;
+        c.memory.assembly.gave_up_assembly = false;
+        c.memory.assembly.invitation = behaviours::GripInvitation{};
     }
 
     template <class Control>
     void update(ControlContext& c, Control& ctl) {
         const Parameters& prm = c.params;
-        behaviours::invite_grips(c.command, invitation<X>(c), c.percepts, c.memory.invitation, prm, c.tick);
+        behaviours::invite_grips(c.command, invitation<X>(c), c.percepts, c.memory.assembly.invitation, prm, c.tick);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
         const float elapsed = c.seconds_since(entered_at);
         if (c.percepts.red.seen && competing_red(c, elapsed)) hsm::transit<Aggregate<X>>(ctl);
         if (!ctl.transition_requested() && elapsed >= prm.seed_timeout) {
-            c.memory.seeded = true;
+            c.memory.assembly.seeded = true;
             hsm::transit<Wait<X>>(ctl);
         }
     }
@@ -48,7 +48,7 @@ private:
     static bool competing_red(const ControlContext& c, float elapsed) {
         const Parameters& prm = c.params;
         if (!uses<X>(c, Refinement::competing_seed_window)) return elapsed < prm.seed_timeout;
-        const bool elsewhere = !c.percepts.red_attached() && !c.memory.invitation.gripped_by_another;
+        const bool elsewhere = !c.percepts.red_attached() && !c.memory.assembly.invitation.gripped_by_another;
         return elapsed < prm.competing_seed_window || (elsewhere && elapsed < prm.seed_timeout);
     }
 };

@@ -56,7 +56,7 @@ struct SelfAssemble {
         back_off_ticks = 0;
         entered_at = c.tick;
         c.command.gripper = GripperCommand::open;
-        c.memory.invitation = behaviours::GripInvitation{};
+        c.memory.assembly.invitation = behaviours::GripInvitation{};
     }
 
     template <class Control>
@@ -76,8 +76,8 @@ struct SelfAssemble {
         }
         if (uses<X>(c, Refinement::self_assemble_give_up) && c.seconds_since(entered_at) >= prm.self_assemble_give_up_time) {
             behaviours::stop_tracks(c.command);
-            c.memory.seeded = true;
-            c.memory.gave_up_assembly = true;
+            c.memory.assembly.seeded = true;
+            c.memory.assembly.gave_up_assembly = true;
             hsm::transit<Wait<X>>(ctl);
             return;
         }

@@ -52,14 +52,14 @@ struct Wait {
         const Percepts& p = c.percepts;
         const bool linear = uses<X>(c, Refinement::linear_invitation);
         const bool signal_grip = c.tick - entered_at < static_cast<std::uint64_t>(c.params.grip_signal_ticks);
-        behaviours::invite_grips(c.command, invitation<X>(c), p, c.memory.invitation, c.params, c.tick, signal_grip);
+        behaviours::invite_grips(c.command, invitation<X>(c), p, c.memory.assembly.invitation, c.params, c.tick, signal_grip);
         behaviours::stop_tracks(c.command);
         c.command.turret_rotation_speed = 0.0f;
         note_ring_contact(c);
         if constexpr (X::refinements.has(Refinement::lone_seed_rejoins)) {
-            if (uses<X>(c, Refinement::lone_seed_rejoins) && c.memory.seeded && !c.memory.gave_up_assembly && alone(c) &&
+            if (uses<X>(c, Refinement::lone_seed_rejoins) && c.memory.assembly.seeded && !c.memory.assembly.gave_up_assembly && alone(c) &&
                 p.red.seen) {
-                c.memory.seeded = false;
+                c.memory.assembly.seeded = false;
                 hsm::transit<Aggregate<X>>(ctl);
                 return;
             }

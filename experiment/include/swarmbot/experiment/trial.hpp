@@ -260,7 +260,7 @@ TrialRecord run_trial(const TrialSpec& spec, ReplayLog* replay = nullptr, const 
         tracker.observe(world);
     }
     int retreat_cycles = 0;
-    for (auto& c : controllers) retreat_cycles = std::max(retreat_cycles, c->memory().retreat_cycles);
+    for (auto& c : controllers) retreat_cycles = std::max(retreat_cycles, c->memory().lead.retreat_cycles);
     return tracker.finish(world, retreat_cycles);
 }
 
