@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "swarmbot/hal.hpp"
+#include "swarmbot/hal/socketcan/camera_list.hpp"
 #include "swarmbot/hal/socketcan/codec.hpp"
 
 namespace swarmbot::socketcan {
@@ -64,8 +65,7 @@ struct BoardTick {
     SlotMask present = 0;
     SlotMask alternatives = 0;  // slots that also hold a different second copy
     bool code_failed = false;      // whole, but its authentication code did not verify (yet)
-    std::uint8_t blob_frames = 0;  // announced by CAMERA_LIGHT (camera only)
-    std::uint8_t next_blob = 0;    // blob frames are taken in order
+    CameraList camera{};           // the camera's blob list (camera only)
     std::array<Frame, max_board_slots> frame{};
     std::array<Frame, max_board_slots> alternative{};
 
@@ -78,7 +78,7 @@ struct BoardTick {
     }
     bool has(std::size_t slot) const { return (present >> slot) & 1u; }
     SlotMask needed(Device d) const {
-        return static_cast<SlotMask>(data_slots(d) | (((1u << blob_frames) - 1u) << blob_slot_base));
+        return static_cast<SlotMask>(data_slots(d) | (((1u << camera.frames_expected()) - 1u) << blob_slot_base));
     }
     bool complete(Device d) const { return open && (present & needed(d)) == needed(d); }
     // A data frame (not the status) of this tick arrived.
@@ -115,8 +115,7 @@ inline std::uint32_t board_tick_mac(const MacKey& key, const BoardTick& b, Devic
 // first ones: tried one slot at a time, then all at once (a forger's frames first, the board's
 // second).
 inline bool authenticate(const MacKey& key, BoardTick& b, Device d) {
-    const MessageSpec& st = spec(status_msg(d));
-    const auto code = [&](const BoardTick& t) { return static_cast<std::uint32_t>(get_raw(t.frame[0], *mac_signal(st))); };
+    const auto code = [](const BoardTick& t) { return status_mac(t.frame[0]); };
     const auto verifies_with = [&](SlotMask swap) {
         BoardTick trial = b;
         for (std::size_t s = 0; s < max_board_slots; ++s)

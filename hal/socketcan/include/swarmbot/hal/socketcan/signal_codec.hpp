@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "swarmbot/hal/socketcan/frame.hpp"
 #include "swarmbot/hal/socketcan/protocol.hpp"
@@ -54,6 +55,34 @@ inline std::int64_t raw_from_physical(const SignalSpec& s, double physical) { re
 
 inline void set_physical(Frame& f, const SignalSpec& s, double physical) { set_raw(f, s, raw_from_physical(s, physical)); }
 constexpr double get_physical(const Frame& f, const SignalSpec& s) { return physical_from_raw(s, get_raw(f, s)); }
+
+// ---- signals by name ------------------------------------------------------------------------------
+// The signal of message m called `name` (looked up when the program is compiled).
+consteval const SignalSpec& sig(Msg m, std::string_view name) { return spec(m).signals[detail::checked_signal_no(m, name)]; }
+// Message m's signal at index i: for the families of signal_run(), first + k.
+inline const SignalSpec& sig_at(Msg m, std::size_t i) { return spec(m).signals[i]; }
+
+// A frame of message m with its identifier and length, every signal 0.
+constexpr Frame empty_frame(Msg m) {
+    Frame f{};
+    f.id = spec(m).id;
+    f.len = spec(m).dlc;
+    return f;
+}
+
+// Angles are wrapped before encoding and decoded bearings folded back into [-pi, pi) as the
+// mock quantises them (swarmbot/signal_resolution.hpp: board_angle, decoded_bearing).
+inline float wrap_angle(float a) { return resolution::board_angle(a); }
+using resolution::decoded_bearing;
+
+// Every physical signal is packed with the scaling of the quantity it carries, the one the mock
+// quantises its readings and commands with: the values a controller sees over CAN are those it
+// sees in-process, bit for bit. Each message's header checks its signals with scaled_as().
+namespace detail {
+consteval bool scaled_as(Msg m, std::string_view name, const resolution::FixedPoint& fp) {
+    return scaling(spec(m).signals[checked_signal_no(m, name)]) == fp;
+}
+}  // namespace detail
 
 // ---- the table is checked when this header is compiled ---------------------------------------
 namespace detail {

@@ -22,9 +22,11 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <span>
 
 #include "swarmbot/hal.hpp"
 #include "swarmbot/hal/socketcan/board_tick.hpp"
+#include "swarmbot/hal/socketcan/camera_list.hpp"
 #include "swarmbot/hal/socketcan/codec.hpp"
 #include "swarmbot/units.hpp"
 
@@ -197,12 +199,12 @@ private:
 
     FeedResult feed_status(Device d, const Frame& f) {
         Track& t = track_[static_cast<std::size_t>(d)];
-        const auto tick = static_cast<std::uint16_t>(get_raw(f, sig(Msg::status_traction, "Tick")));
+        const std::uint16_t tick = decode_status_tick(f);
         if (t.committed.open && tick == t.committed.tick) return against_committed(d, t, 0, f);
         for (BoardTick* b : {&t.current, &t.newer})
             if (b->open && b->tick == tick) return put(d, t, *b, 0, f);
         if (t.restart.open && t.restart.tick == tick) return put(d, t, t.restart, 0, f);
-        const bool booting = get_raw(f, sig(Msg::status_traction, "BoardState")) == static_cast<std::int64_t>(BoardState::booting);
+        const bool booting = decode_board_state(f) == BoardState::booting;
         if (t.committed.open && !newer_than(tick, t.committed.tick)) {
             if (!booting) return reject(TickReject::wrong_tick);
             // The board may have restarted: its tick count begins again once this tick arrives
@@ -252,41 +254,31 @@ private:
         Track& t = track_[static_cast<std::size_t>(d)];
         const std::uint8_t counter = frame_counter(f, messages[message_index(f.id)]);
         if (BoardTick* b = tick_for(t, counter)) {
-            if (f.id == spec(Msg::camera_light).id && !b->has(slot)) b->blob_frames = static_cast<std::uint8_t>((get_raw(f, sig(Msg::camera_light, "BlobCount")) + 1) / 2);
+            if (f.id == spec(Msg::camera_light).id && !b->has(slot)) b->camera.announce(f);
             return put(d, t, *b, slot, f);
         }
         if (t.committed.open && (t.committed.tick & 0x0F) == counter) return against_committed(d, t, slot, f);
         return reject(TickReject::wrong_tick);
     }
 
-    // The index k for which the blob frame's CRC is right (`first` tried first), or -1.
-    static int blob_index(const Frame& f, int first) {
-        if (first >= 0 && first < static_cast<int>(max_blob_frames) && crc_ok(f, spec(Msg::camera_blob), static_cast<std::uint8_t>(first))) return first;
-        for (int k = 0; k < static_cast<int>(max_blob_frames); ++k)
-            if (k != first && crc_ok(f, spec(Msg::camera_blob), static_cast<std::uint8_t>(k))) return k;
-        return -1;
-    }
-    // Whether blob frame k of a list of `blobs` blobs has the colours its place requires.
-    static bool blob_shape_ok(const Frame& f, int k, unsigned blobs) {
-        const bool b_expected = 2u * static_cast<unsigned>(k) + 1u < blobs;
-        return get_raw(f, sig(Msg::camera_blob, "ColourA")) != 0 && (get_raw(f, sig(Msg::camera_blob, "ColourB")) != 0) == b_expected;
-    }
-
+    // A blob frame goes to the camera's tick of its counter, at the place in the list its CRC
+    // names; the list (CameraList) says whether it fits there.
     FeedResult feed_blob(const Frame& f) {
         Track& t = track_[static_cast<std::size_t>(Device::camera)];
         const std::uint8_t counter = frame_counter(f, spec(Msg::camera_blob));
         BoardTick* b = tick_for(t, counter);
-        const int k = blob_index(f, b != nullptr ? b->next_blob : -1);
+        const int k = CameraList::index_of(f, b != nullptr ? b->camera.next_index() : -1);
         if (k < 0) return malformed(Malformed::bad_crc);
+        const std::size_t slot = blob_slot_base + static_cast<std::size_t>(k);
         if (b == nullptr) {
-            if (t.committed.open && (t.committed.tick & 0x0F) == counter) return against_committed(Device::camera, t, blob_slot_base + static_cast<std::size_t>(k), f);
+            if (t.committed.open && (t.committed.tick & 0x0F) == counter) return against_committed(Device::camera, t, slot, f);
             return reject(TickReject::wrong_tick);
         }
-        const std::size_t slot = blob_slot_base + static_cast<std::size_t>(k);
-        if (k < b->next_blob) return put(Device::camera, t, *b, slot, f);  // a repeat or a conflict
-        const unsigned blobs = static_cast<unsigned>(get_raw(b->frame[1], sig(Msg::camera_light, "BlobCount")));
-        if (!b->has(1) || k != b->next_blob || k >= b->blob_frames || !blob_shape_ok(f, k, blobs)) return malformed(Malformed::blob_sequence);
-        ++b->next_blob;
+        switch (b->camera.fit(f, k)) {
+            case CameraList::Fit::taken: break;  // a repeat or a conflict: put() tells which
+            case CameraList::Fit::out_of_sequence: return malformed(Malformed::blob_sequence);
+            case CameraList::Fit::next: b->camera.take(); break;
+        }
         return put(Device::camera, t, *b, slot, f);
     }
 
@@ -366,59 +358,33 @@ private:
 
     void commit(Device d, const BoardTick& b) {
         const std::size_t i = static_cast<std::size_t>(d);
-        const Msg sm = status_msg(d);
-        std::uint8_t flags = 0;
-        for (std::size_t k = 0; k < 6; ++k) flags = static_cast<std::uint8_t>(flags | (get_raw(b.frame[0], sig_at(sm, detail::error_flag_first + k)) << k));
-        status_[i] = BoardStatus{flags, static_cast<BoardState>(get_raw(b.frame[0], sig(Msg::status_traction, "BoardState")))};
+        status_[i] = decode_status(b.frame[0]);
         decode_data(d, b);
         seen_at_[i] = cycle_;
         ever_[i] = true;
     }
 
+    // The values of a board's tick, by its messages' decoders (slot 1 on: its data in table order).
     void decode_data(Device d, const BoardTick& b) {
         const Frame& f = b.frame[1];
         switch (d) {
-            case Device::traction:
-                values_.left_track_speed = static_cast<float>(get_physical(f, sig(Msg::traction_speed, "LeftSpeed")));
-                values_.right_track_speed = static_cast<float>(get_physical(f, sig(Msg::traction_speed, "RightSpeed")));
+            case Device::traction: {
+                const TrackSpeeds v = decode_traction_speed(f);
+                values_.left_track_speed = v.left;
+                values_.right_track_speed = v.right;
                 break;
-            case Device::turret: values_.turret_angle = decoded_bearing(get_physical(f, sig(Msg::turret_angle, "TurretAngle"))); break;
-            case Device::gripper:
-                values_.gripper.aperture = static_cast<float>(get_physical(f, sig(Msg::gripper_state, "Aperture")));
-                values_.gripper.object_between_jaws = get_raw(f, sig(Msg::gripper_state, "ObjectBetweenJaws")) != 0;
-                values_.gripper.connected = get_raw(f, sig(Msg::gripper_state, "Connected")) != 0;
-                break;
+            }
+            case Device::turret: values_.turret_angle = decode_turret_angle(f); break;
+            case Device::gripper: values_.gripper = decode_gripper_state(f); break;
             case Device::proximity:
-                for (std::size_t part = 0; part < 4; ++part) {
-                    const Msg m = static_cast<Msg>(static_cast<std::size_t>(Msg::proximity_a) + part);
-                    for (std::size_t s = 0; s < (part < 3 ? 4u : 3u); ++s)
-                        values_.proximity[4 * part + s] = static_cast<std::uint16_t>(get_raw(b.frame[1 + part], sig_at(m, s)));
-                }
+                for (std::size_t part = 0; part < proximity_part_count; ++part) decode_proximity(b.frame[1 + part], part, values_.proximity);
                 break;
             case Device::leds: break;  // the LED board sends no data
-            case Device::imu:
-                for (int k = 0; k < 3; ++k) values_.accelerometer[k] = static_cast<float>(get_physical(f, sig_at(Msg::imu_accel, detail::accel_first + static_cast<std::size_t>(k))));
+            case Device::imu: values_.accelerometer = decode_imu(f); break;
+            case Device::camera:
+                camera_ = CameraList::reading(f, std::span<const Frame>(b.frame.data() + blob_slot_base, b.camera.frames_expected()));
                 break;
-            case Device::camera: decode_camera(b); break;
         }
-    }
-
-    void decode_camera(const BoardTick& b) {
-        const Frame& light = b.frame[1];
-        CameraReading cam{};
-        cam.light_bearing = decoded_bearing(get_physical(light, sig(Msg::camera_light, "LightBearing")));
-        cam.light_visible = get_raw(light, sig(Msg::camera_light, "LightVisible")) != 0;
-        cam.count = static_cast<std::uint8_t>(get_raw(light, sig(Msg::camera_light, "BlobCount")));
-        for (std::size_t i = 0; i < cam.count; ++i) {
-            const Frame& f = b.frame[blob_slot_base + i / 2];
-            const std::size_t j = i % 2;
-            Blob& blob = cam.blobs[i];
-            blob.colour = static_cast<Colour>(get_raw(f, sig_at(Msg::camera_blob, detail::blob_first + detail::blob_stride * j)));
-            blob.bearing = decoded_bearing(get_physical(f, sig_at(Msg::camera_blob, detail::blob_first + 1 + detail::blob_stride * j)));
-            blob.distance = static_cast<float>(get_physical(f, sig_at(Msg::camera_blob, detail::blob_first + 2 + detail::blob_stride * j)));
-        }
-        cam.complete = true;
-        camera_ = cam;
     }
 
     AssemblerConfig cfg_;
