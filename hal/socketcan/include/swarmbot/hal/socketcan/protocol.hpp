@@ -164,6 +164,11 @@ constexpr SignalSpec mac_at(std::uint8_t start) {
             "Authentication code (SipHash-2-4 with the robot's key, truncated) over the sender's frames of this tick; 0 when authentication is off"};
 }
 
+// A one-bit flag: clear or set.
+constexpr SignalSpec flag_at(std::string_view name, std::uint8_t start, std::string_view comment) {
+    return {name, start, 1, false, 1.0, 0.0, 0.0, 1.0, "", comment, flag_values};
+}
+
 // Commands (host -> boards)
 inline constexpr std::array<SignalSpec, 4> traction_cmd_signals{{
     {"LeftSpeedCmd", 0, 16, true, speed_factor, 0.0, -speed_limit, speed_limit, "m/s", "Commanded speed of the left track, positive forward along the tracks' heading"},
@@ -192,12 +197,12 @@ inline constexpr std::array<SignalSpec, 10> led_cmd_signals{{
 inline constexpr std::array<SignalSpec, 12> host_status_signals{{
     {"HostTick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Host tick: in lockstep the board tick whose data the commands answer (while waiting: the last one answered), else the host's own tick counter"},
     {"HostState", 16, 3, false, 1.0, 0.0, 0.0, 4.0, "", "Host state; waiting and stalled: no whole board tick since HostTick, the controller paused (stalled: for the stale limit, the safe state commanded)", host_state_values},
-    {"SeenForeignHost", 24, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The host received frames of its own robot's host messages: another sender (sticky)", flag_values},
-    {"SeenBoardConflict", 25, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Two different copies of a board frame arrived in one tick: a second board answering (sticky)", flag_values},
-    {"SeenInvalidFrames", 26, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Frames failing their CRC or the protocol table were received (sticky)", flag_values},
-    {"SeenRxOverflow", 27, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The host's socket dropped received frames (receive queue overflow, sticky)", flag_values},
-    {"SeenForgedFrames", 28, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Board ticks failing their authentication code were received (sticky)", flag_values},
-    {"SeenBoardRestart", 29, 1, false, 1.0, 0.0, 0.0, 1.0, "", "A board restarted (status in state booting) after its first tick (sticky)", flag_values},
+    flag_at("SeenForeignHost", 24, "The host received frames of its own robot's host messages: another sender (sticky)"),
+    flag_at("SeenBoardConflict", 25, "Two different copies of a board frame arrived in one tick: a second board answering (sticky)"),
+    flag_at("SeenInvalidFrames", 26, "Frames failing their CRC or the protocol table were received (sticky)"),
+    flag_at("SeenRxOverflow", 27, "The host's socket dropped received frames (receive queue overflow, sticky)"),
+    flag_at("SeenForgedFrames", 28, "Board ticks failing their authentication code were received (sticky)"),
+    flag_at("SeenBoardRestart", 29, "A board restarted (status in state booting) after its first tick (sticky)"),
     {"ActiveState", 19, 5, false, 1.0, 0.0, 0.0, 31.0, "", "The controller's active state when this frame was sent, by its full path; none before the controller started", active_state_values},
     {"Strategy", 30, 2, false, 1.0, 0.0, 0.0, 3.0, "", "The strategy the controller runs (meaningless while ActiveState is none)", strategy_values},
     crc_at(32), mac_at(40),
@@ -215,8 +220,8 @@ inline constexpr std::array<SignalSpec, 3> turret_angle_signals{{
 }};
 inline constexpr std::array<SignalSpec, 5> gripper_state_signals{{
     {"Aperture", 0, 16, false, aperture_factor, 0.0, 0.0, 1.0, "rad", "Gripper aperture: 1.0 open, 0.0 closed, about 0.30 on a gripped ring"},
-    {"ObjectBetweenJaws", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Optical barrier between the jaws is interrupted", flag_values},
-    {"Connected", 17, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The gripper holds another s-bot's ring", flag_values},
+    flag_at("ObjectBetweenJaws", 16, "Optical barrier between the jaws is interrupted"),
+    flag_at("Connected", 17, "The gripper holds another s-bot's ring"),
     counter_at(20), crc_at(24),
 }};
 
@@ -244,7 +249,7 @@ inline constexpr std::array<SignalSpec, 5> imu_accel_signals{{
 }};
 inline constexpr std::array<SignalSpec, 5> camera_light_signals{{
     {"LightBearing", 0, 16, true, angle_factor, 0.0, -angle_limit, angle_limit, "rad", "Bearing of the target light, turret frame, [-pi, pi)"},
-    {"LightVisible", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "The target light is seen", flag_values},
+    flag_at("LightVisible", 16, "The target light is seen"),
     {"BlobCount", 17, 5, false, 1.0, 0.0, 0.0, 24.0, "", "Number of blobs in this camera list; ceil(BlobCount/2) CAMERA_BLOB frames of the same tick follow, in order"},
     counter_at(24), crc_at(32),
 }};
@@ -263,12 +268,12 @@ inline constexpr std::array<SignalSpec, 8> camera_blob_signals{{
 // board's data frames of that tick follow it.
 inline constexpr std::array<SignalSpec, 10> board_status_signals{{
     {"Tick", 0, 16, false, 1.0, 0.0, 0.0, 65535.0, "", "Board tick counter of the data frames that follow this status"},
-    {"ErrOverCurrent", 16, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Motor or supply over-current", flag_values},
-    {"ErrOverTemperature", 17, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Board over temperature", flag_values},
-    {"ErrSensorFault", 18, 1, false, 1.0, 0.0, 0.0, 1.0, "", "A sensor of this board failed its self-check", flag_values},
-    {"ErrCommandTimeout", 19, 1, false, 1.0, 0.0, 0.0, 1.0, "", "No command from the host within the board's timeout: the board holds its safe state", flag_values},
-    {"ErrSupplyVoltage", 20, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Supply voltage out of range", flag_values},
-    {"ErrInternal", 21, 1, false, 1.0, 0.0, 0.0, 1.0, "", "Internal firmware error", flag_values},
+    flag_at("ErrOverCurrent", 16, "Motor or supply over-current"),
+    flag_at("ErrOverTemperature", 17, "Board over temperature"),
+    flag_at("ErrSensorFault", 18, "A sensor of this board failed its self-check"),
+    flag_at("ErrCommandTimeout", 19, "No command from the host within the board's timeout: the board holds its safe state"),
+    flag_at("ErrSupplyVoltage", 20, "Supply voltage out of range"),
+    flag_at("ErrInternal", 21, "Internal firmware error"),
     {"BoardState", 22, 2, false, 1.0, 0.0, 0.0, 3.0, "", "State of the board; booting in the ticks after a (re)start, which lets the host accept a tick count that starts again", board_state_values},
     crc_at(24), mac_at(32),
 }};
