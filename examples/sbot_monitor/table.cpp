@@ -53,7 +53,7 @@ std::string health_column(const BusWatch& r) {
     std::string saw;
     for (std::size_t b = 0; b < sc::host_flag_count; ++b) {
         if (!(seen & (1u << b))) continue;
-        std::string_view name = sc::sig_at(sc::Msg::host_status, sc::detail::host_status_flag_signal + b).name;
+        std::string_view name = sc::host_flag_signal_names[b];
         if (name.substr(0, 4) == "Seen") name.remove_prefix(4);
         saw += saw.empty() ? "" : ",";
         saw += name;

@@ -29,14 +29,15 @@ void check_snapshot(const SensorSnapshot& s, const SnapshotAssembler& a) {
         const Blob& b = s.camera.blobs[i];
         check(b.colour != Colour::off && static_cast<unsigned>(b.colour) < colour_count);
         check(b.bearing >= -pi && b.bearing < pi);
-        check(b.distance >= 0.0f && b.distance <= 0.6f + 1e-4f);
+        check(b.distance >= 0.0f && b.distance <= sig(Msg::camera_blob, "DistanceA").max + 1e-4);
     }
     check(s.camera.light_bearing >= -pi && s.camera.light_bearing < pi);
     check(s.turret_angle >= -pi && s.turret_angle < pi);
-    check(std::abs(s.left_track_speed) <= 0.5f + 1e-4f && std::abs(s.right_track_speed) <= 0.5f + 1e-4f);
-    check(s.gripper.aperture >= 0.0f && s.gripper.aperture <= 1.0f + 1e-4f);
+    check(std::abs(s.left_track_speed) <= sig(Msg::traction_speed, "LeftSpeed").max + 1e-4 &&
+          std::abs(s.right_track_speed) <= sig(Msg::traction_speed, "RightSpeed").max + 1e-4);
+    check(s.gripper.aperture >= 0.0f && s.gripper.aperture <= sig(Msg::gripper_state, "Aperture").max + 1e-4);
     for (auto p : s.proximity) check(p <= proximity_raw_max);
-    for (int i = 0; i < 3; ++i) check(std::isfinite(s.accelerometer[i]) && std::abs(s.accelerometer[i]) <= 19.62f);
+    for (int i = 0; i < 3; ++i) check(std::isfinite(s.accelerometer[i]) && std::abs(s.accelerometer[i]) <= sig(Msg::imu_accel, "AccelX").max + 1e-4);
     for (float age : s.age) check(age >= 0.0f);
     const HalStatus h = a.health();
     check(h.ok() || h.is_fault());
@@ -88,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         ++fed;
         if (!c.valid) check(r != FeedResult::accepted);
         const CommandFeed cf = board.feed(f);
-        if (cf == CommandFeed::message) check(board.last_message().frames[4] == f);
+        if (cf == CommandFeed::message) check(board.last_message().frames[command_frame_count - 1] == f);
         board_keyed.feed(f);
         if (flags & 8u) {
             for (SnapshotAssembler* a : {&host, &host_keyed}) {
@@ -108,7 +109,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     for (const CommandDecoder* b : {&board, &board_keyed}) {
         const ActuatorCommands& cmd = b->commands();
-        check(std::abs(cmd.left_track_speed) <= 0.5f + 1e-4f);
+        check(std::abs(cmd.left_track_speed) <= sig(Msg::traction_cmd, "LeftSpeedCmd").max + 1e-4);
         check(static_cast<unsigned>(cmd.gripper) <= 2);
         check(b->host_status_count() <= fed);
     }

@@ -102,7 +102,7 @@ TEST_CASE("camera list: a blob frame's place is the index its CRC was sealed wit
     CHECK(CameraList::index_of(corrupted, 2) == -1);
 }
 
-TEST_CASE("camera list: a repeat of a frame taken is 'taken'; a missing frame makes the next out of sequence", "[camera_list]") {
+TEST_CASE("camera list: a repeat of a frame taken is 'taken', and a missing frame makes the next out of sequence", "[camera_list]") {
     const std::vector<Frame> f = camera_frames(camera_with(7, 8));  // 4 blob frames
     CameraList list;
     list.announce(f[0]);

@@ -112,7 +112,7 @@ TEST_CASE("LED_CMD round trip: each of the eight groups its own colour", "[messa
     }
 }
 
-TEST_CASE("HOST_STATUS round trip: tick, state, each Seen* flag, active state and strategy", "[messages][host_status]") {
+TEST_CASE("HOST_STATUS round trip: tick, state, each Seen flag, active state and strategy", "[messages][host_status]") {
     Random rng(4);
     for (int i = 0; i < rounds; ++i) {
         HostStatus s;
@@ -140,7 +140,7 @@ TEST_CASE("HOST_STATUS round trip: tick, state, each Seen* flag, active state an
     CHECK(host_status_mac(f) == 0xABCDEFu);
 }
 
-TEST_CASE("STATUS_* round trip: every board's tick, each error flag and its state", "[messages][board_status]") {
+TEST_CASE("STATUS_TRACTION..STATUS_CAMERA round trip: every board's tick, each error flag and its state", "[messages][board_status]") {
     Random rng(5);
     for (int i = 0; i < rounds; ++i) {
         const auto d = static_cast<Device>(rng.below(board_count));
@@ -180,7 +180,7 @@ TEST_CASE("TRACTION_SPEED round trip: left and right", "[messages][sensors]") {
     }
 }
 
-TEST_CASE("TURRET_ANGLE round trip: wrapped, decoded in [-pi, pi)", "[messages][sensors]") {
+TEST_CASE("TURRET_ANGLE round trip: wrapped, decoded from -pi up to pi", "[messages][sensors]") {
     Random rng(7);
     for (int i = 0; i < rounds; ++i) {
         const float a = rng.uniform(-3.0f * pi, 3.0f * pi);
