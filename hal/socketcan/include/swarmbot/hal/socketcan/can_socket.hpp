@@ -161,16 +161,16 @@ public:
         if (fd_ < 0) return CanError::of(CanErrorKind::interface_down, EBADF);
         const can_frame raw = to_raw(f);
         const int fd = fd_;
-        CanError e = send_raw(fd, raw);
-        // A socket keeps an ENETDOWN from an earlier down event pending and reports it on
-        // its next send even when the interface is up again: then the send is repeated once.
-        if (e.kind == CanErrorKind::interface_down && e.sys_errno == ENETDOWN && interface_up()) e = send_raw(fd, raw);
-        return e;
+        return send_under_policy([fd, &raw]() -> int {
+            const ssize_t n = ::send(fd, &raw, sizeof raw, MSG_DONTWAIT);
+            if (n == static_cast<ssize_t>(sizeof raw)) return 0;
+            return n < 0 ? errno : EIO;
+        });
     }
 
-    // Sends frames in order with as few system calls as the kernel allows (sendmmsg), with the
-    // bounded ENOBUFS retry of send() (the count restarts whenever frames got through). Stops
-    // at the first error; `sent` (if given) tells how many frames went out.
+    // Sends frames in order with as few system calls as the kernel allows (sendmmsg), each call
+    // under send()'s policy (send_with_retry; the count restarts whenever frames got through).
+    // Stops at the first error; `sent` (if given) tells how many frames went out.
     CanError send_all(std::span<const Frame> frames, std::size_t* sent = nullptr) {
         if (sent) *sent = 0;
         if (fd_ < 0) return CanError::of(CanErrorKind::interface_down, EBADF);
@@ -189,29 +189,15 @@ public:
                 msgs[i].msg_hdr.msg_iovlen = 1;
             }
             std::size_t k = 0;
-            int attempts = 0;
-            bool retried_down = false;
-            while (k < n) {
+            const auto try_send = [&]() -> int {  // 0 once some frames went out
                 const int r = ::sendmmsg(fd_, msgs.data() + k, static_cast<unsigned>(n - k), MSG_DONTWAIT);
-                if (r > 0) {
-                    k += static_cast<std::size_t>(r);
-                    attempts = 0;
-                    if (sent) *sent = done + k;
-                    continue;
-                }
-                const int err = r < 0 ? errno : EAGAIN;
-                if (err == EINTR) continue;
-                // As in send(): an ENETDOWN left pending from an earlier down event, with the
-                // interface up again, is answered by repeating the send once.
-                if (err == ENETDOWN && !retried_down && interface_up()) {
-                    retried_down = true;
-                    continue;
-                }
-                if (err != ENOBUFS && err != EAGAIN) return CanError::of(errno_kind(err), err);
-                if (attempts++ >= enobufs_retries) return CanError::of(CanErrorKind::tx_queue_full, err);
-                pollfd p{fd_, POLLOUT, 0};
-                ::poll(&p, 1, enobufs_wait_ms);
-            }
+                if (r <= 0) return r < 0 ? errno : EAGAIN;
+                k += static_cast<std::size_t>(r);
+                if (sent) *sent = done + k;
+                return 0;
+            };
+            while (k < n)
+                if (const CanError e = send_under_policy(try_send); !e.ok()) return e;
             done += n;
         }
         return {};
@@ -237,18 +223,20 @@ private:
         return raw;
     }
 
-    static CanError send_raw(int fd, const can_frame& raw) {
-        return send_with_retry(
-            [fd, &raw]() -> int {
-                const ssize_t n = ::send(fd, &raw, sizeof raw, MSG_DONTWAIT);
-                if (n == static_cast<ssize_t>(sizeof raw)) return 0;
-                return n < 0 ? errno : EIO;
-            },
-            [fd](int ms) {
-                pollfd p{fd, POLLOUT, 0};
-                ::poll(&p, 1, ms);
-            },
-            enobufs_retries, enobufs_wait_ms);
+    // The one transmit policy: send_with_retry, and a send that fails with an ENETDOWN while the
+    // interface is up is repeated once (a socket keeps an ENETDOWN from an earlier down event
+    // pending and reports it on its next send even when the interface is up again).
+    template <class TrySend>
+    CanError send_under_policy(TrySend&& try_send) const {
+        const int fd = fd_;
+        const auto wait = [fd](int ms) {
+            pollfd p{fd, POLLOUT, 0};
+            ::poll(&p, 1, ms);
+        };
+        CanError e = send_with_retry(try_send, wait, enobufs_retries, enobufs_wait_ms);
+        if (e.kind == CanErrorKind::interface_down && e.sys_errno == ENETDOWN && interface_up())
+            e = send_with_retry(try_send, wait, enobufs_retries, enobufs_wait_ms);
+        return e;
     }
 
     RxResult receive_impl(Frame& out, int timeout_ms) {
