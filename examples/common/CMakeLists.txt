@@ -2,10 +2,12 @@
 # swarmbot_programs: the scaffolding every program here shares (not the experiment's logic):
 # output files written atomically, checked before any work; standard output checked at exit;
 # names shown safely in one-line errors; the budget a run needs --yes beyond; parallel runs
-# whose results are consumed in order (ordered_runs.hpp).
+# whose results are consumed in order (ordered_runs.hpp); the flag table every program's command
+# line is (flag_table.hpp).
 add_library(swarmbot_programs STATIC
   atomic_output.cpp
   comma_list.cpp
+  flag_table.cpp
   output_target.cpp
   printable.cpp
   run_budget.cpp
@@ -18,3 +20,5 @@ target_compile_features(swarmbot_programs PUBLIC cxx_std_20)
 swarmbot_warnings(swarmbot_programs)
 find_package(Threads REQUIRED)
 target_link_libraries(swarmbot_programs PUBLIC Threads::Threads)
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(swarmbot_programs PUBLIC CLI11::CLI11)
