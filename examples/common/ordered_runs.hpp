@@ -14,6 +14,12 @@
 
 namespace swarmbot::programs {
 
+// The number of cores, at least 1: the programs' default --jobs.
+inline std::size_t default_jobs() {
+    const unsigned n = std::thread::hardware_concurrency();
+    return n == 0 ? 1 : n;
+}
+
 // Runs task(i) for every i in [0, count) on `jobs` threads and hands each result to
 // sink(i, result) on the calling thread, in index order, as soon as it and all before it are
 // done. At most `window` results (default 8 per job, at least 16) are held waiting for their

@@ -1,94 +1,22 @@
 // SPDX-License-Identifier: MIT
-// CLI11 splits the arguments into flags and values; every value is taken as text and checked
-// with the experiment's flag parsers, so that each error names its flag and what it accepts.
+// fault_sweep's command line: its flag table (programs::Table checks each value and words every
+// error) and the rules between its flags.
 #include "cli.hpp"
 
-#include <CLI/CLI.hpp>
-
-#include <limits>
-#include <string_view>
-#include <thread>
-
-#include "output_target.hpp"
-#include "printable.hpp"
-#include "swarmbot/experiment/scenario_flags.hpp"
+#include "flag_table.hpp"
+#include "ordered_runs.hpp"
+#include "scenario_rows.hpp"
 
 namespace swarmbot::fault_sweep {
 
 namespace {
 
+using programs::Flag;
+namespace rows = programs::scenario_rows;
+
 constexpr std::size_t max_trials = 100000;
 constexpr std::size_t max_soak_trials = 10000000;
 constexpr std::size_t max_jobs = 1024;
-
-struct Accepts {
-    const char* flag;
-    const char* what;
-};
-constexpr Accepts accepted[] = {
-    {"--trials", "an integer in [1, 100000]"},
-    {"--robots", "an integer in [1, 15] (what the start zone holds)"},
-    {"--seed", "an integer in [0, 18446744073709551615]"},
-    {"--jobs", "an integer in [1, 1024]"},
-    {"--strategy", "basic, coordination or all (both)"},
-    {"--json", "a writable path of a new or regular file"},
-    {"--soak", "an integer in [1, 10000000]"},
-    {"--yes", "no value: run even beyond the budget of 1e8 robot-seconds (see docs/outputs.md)"},
-};
-
-const char* accepts(std::string_view flag) {
-    for (const Accepts& a : accepted)
-        if (flag == a.flag) return a.what;
-    return "see fault_sweep --help";
-}
-
-CliResult fail(std::string_view flag, const std::string& problem) {
-    return CliResult{std::nullopt, std::string(flag) + ": " + problem + "; expected " + accepts(flag)};
-}
-CliResult bad_value(std::string_view flag, const std::string& value) { return fail(flag, programs::quoted(value) + " is not valid"); }
-
-bool is_known_flag(const std::string& a) {
-    if (a == "-h" || a == "--help") return true;
-    for (const Accepts& x : accepted)
-        if (a == x.flag || a.rfind(std::string(x.flag) + "=", 0) == 0) return true;
-    return false;
-}
-
-// Checked now rather than after the trials (programs::output_target_problem).
-std::optional<std::string> check_output_path(const std::string& path) {
-    if (auto problem = programs::output_target_problem(path))
-        return "--json: " + *problem + "; expected " + accepts("--json");
-    return std::nullopt;
-}
-
-CliResult from_parse_error(const CLI::ParseError& e, const std::vector<std::string>& args) {
-    const std::string what = e.what();
-    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-        // The first argument that is neither a known flag nor the value of one.
-        for (std::size_t i = 0; i < args.size(); ++i) {
-            if (is_known_flag(args[i])) {
-                if (args[i].find('=') == std::string::npos && args[i] != "-h" && args[i] != "--help" && args[i] != "--yes") ++i;
-                continue;
-            }
-            if (!args[i].empty() && args[i][0] == '-')
-                return CliResult{std::nullopt, args[i] + ": unknown option; see fault_sweep --help"};
-            return CliResult{std::nullopt, programs::quoted(args[i]) + ": unexpected argument; fault_sweep takes no positional "
-                                                           "arguments; see fault_sweep --help"};
-        }
-    }
-    for (const Accepts& a : accepted) {
-        if (what.find(a.flag) == std::string::npos) continue;
-        if (what.find("At Most") != std::string::npos || what.find("at most") != std::string::npos)
-            return fail(a.flag, "given more than once");
-        return fail(a.flag, "missing value");
-    }
-    return CliResult{std::nullopt, what + "; see fault_sweep --help"};
-}
-
-std::size_t default_jobs() {
-    const unsigned n = std::thread::hardware_concurrency();
-    return n == 0 ? 1 : n;
-}
 
 const char* footer() {
     return "Sweep (default): the steep oblique scenario (30 deg hill met at 60 deg, 3 s-bots or --robots) for basic and\n"
@@ -113,104 +41,67 @@ const char* footer() {
            "soak trial at most) needs --yes, or an answer on the terminal.";
 }
 
-struct Values {
-    std::string trials, robots, seed, jobs, strategy, json, soak;
-    bool yes = false;
-};
+programs::Table make_table() {
+    programs::Table t;
+    t.program = "fault_sweep";
+    t.summary = "fault_sweep: hill crossing under injected sensor and actuator faults, on the mock.";
+    t.footer = footer();
+    t.flags = {
+        {"--trials", "N", "trials per strategy and cell; default 200", programs::integer_in(1, max_trials)},
+        rows::robots("s-bots per trial; default 3", ex::max_robots, "an integer in [1, 15] (what the start zone holds)"),
+        rows::seed("base seed: trial i uses S + i; default 1"),
+        {"--jobs", "N", "trials run in parallel; default the number of cores", programs::integer_in(1, max_jobs)},
+        {"--strategy", "NAME", "strategies to sweep; default all",
+         programs::one_of({"basic", "coordination", "all"}, "basic, coordination or all (both)")},
+        {"--json", "FILE", "write config, cells, summary, invariants and trials as JSON", programs::path_to_write()},
+        {"--soak", "N", "run N random trials instead of the sweep (10000 for the soak)", programs::integer_in(1, max_soak_trials)},
+        {"--yes", "", "run even if the run may take beyond the budget (see below)",
+         programs::no_value("no value: run even beyond the budget of 1e8 robot-seconds (see docs/outputs.md)")},
+    };
+    return t;
+}
+
+const programs::Table& table() {
+    static const programs::Table t = make_table();
+    return t;
+}
+
+CliResult fail(std::string_view flag, std::string_view problem) { return CliResult{std::nullopt, table().error(flag, problem)}; }
 
 }  // namespace
 
 CliResult parse_cli(const std::vector<std::string>& args) {
-    // A flag whose value is missing ("--trials --seed 3", "--trials=", or "--trials" last):
-    // CLI11 would take the next flag as the value, so catch it first.
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        for (const Accepts& x : accepted) {
-            if (std::string_view(x.flag) == "--yes") continue;  // takes no value
-            if (args[i] == std::string(x.flag) + "=") return fail(x.flag, "missing value");  // "--trials="
-            if (args[i] != x.flag) continue;
-            if (i + 1 == args.size() || is_known_flag(args[i + 1])) return fail(x.flag, "missing value");
-        }
-    }
-
-    Values v;
-    CLI::App app{"fault_sweep: hill crossing under injected sensor and actuator faults, on the mock.", "fault_sweep"};
-    app.footer(footer());
-    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::Throw);
-    auto text = [&](const char* flag, std::string& target, const char* type, const char* help) {
-        return app.add_option(flag, target, std::string(help) + " (" + accepts(flag) + ")")->type_name(type);
-    };
-    CLI::Option* o_trials = text("--trials", v.trials, "N", "trials per strategy and cell; default 200");
-    CLI::Option* o_robots = text("--robots", v.robots, "N", "s-bots per trial; default 3");
-    CLI::Option* o_seed = text("--seed", v.seed, "S", "base seed: trial i uses S + i; default 1");
-    CLI::Option* o_jobs = text("--jobs", v.jobs, "N", "trials run in parallel; default the number of cores");
-    CLI::Option* o_strategy = text("--strategy", v.strategy, "NAME", "strategies to sweep; default all");
-    CLI::Option* o_json = text("--json", v.json, "FILE", "write config, cells, summary, invariants and trials as JSON");
-    CLI::Option* o_soak = text("--soak", v.soak, "N", "run N random trials instead of the sweep (10000 for the soak)");
-    app.add_flag("--yes", v.yes, "run even if the run may take beyond the budget (see below)");
-
-    std::vector<std::string> storage{"fault_sweep"};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& s : storage) argv.push_back(s.data());
-    try {
-        app.parse(static_cast<int>(argv.size()), argv.data());
-    } catch (const CLI::CallForHelp&) {
-        Cli c;
-        c.mode = Mode::help;
-        c.help = app.help();
-        return CliResult{c, {}};
-    } catch (const CLI::ParseError& e) {
-        return from_parse_error(e, args);
-    }
-
+    const programs::Parsed parsed = programs::parse(table(), args);
+    if (!parsed.ok()) return CliResult{std::nullopt, parsed.error};
+    const programs::Values& v = *parsed.values;
     Cli c;
-    c.yes = v.yes;
-    if (o_soak->count() > 0) {
-        if (o_trials->count() > 0) return fail("--trials", "not accepted with --soak (--soak N gives the number of trials)");
-        if (o_strategy->count() > 0) return fail("--strategy", "not accepted with --soak (it draws the strategy)");
-        if (o_robots->count() > 0) return fail("--robots", "not accepted with --soak (it draws the group size)");
-        const auto n = ex::parse_flag_integer(v.soak, max_soak_trials);
-        if (!n || *n < 1) return bad_value("--soak", v.soak);
+    if (v.help) {
+        c.mode = Mode::help;
+        c.help = table().help();
+        return CliResult{c, {}};
+    }
+    c.yes = v.given("--yes");
+    if (v.given("--soak")) {
+        if (v.given("--trials")) return fail("--trials", "not accepted with --soak (--soak N gives the number of trials)");
+        if (v.given("--strategy")) return fail("--strategy", "not accepted with --soak (it draws the strategy)");
+        if (v.given("--robots")) return fail("--robots", "not accepted with --soak (it draws the group size)");
         c.mode = Mode::soak;
-        c.soak.trials = static_cast<std::size_t>(*n);
+        c.soak.trials = static_cast<std::size_t>(v.integer("--soak", 1));
     }
-    if (o_trials->count() > 0) {
-        const auto n = ex::parse_flag_integer(v.trials, max_trials);
-        if (!n || *n < 1) return bad_value("--trials", v.trials);
-        c.sweep.trials_per_cell = static_cast<std::size_t>(*n);
-    }
-    if (o_robots->count() > 0) {
-        const auto n = ex::parse_flag_integer(v.robots, ex::max_robots);
-        if (!n || *n < 1) return bad_value("--robots", v.robots);
-        c.sweep.robots = static_cast<std::size_t>(*n);
+    c.sweep.trials_per_cell = static_cast<std::size_t>(v.integer("--trials", c.sweep.trials_per_cell));
+    c.sweep.robots = static_cast<std::size_t>(v.integer("--robots", c.sweep.robots));
+    if (v.given("--robots")) {
         if (auto e = ex::check_scenario_world(steep_oblique(c.sweep.robots), 1)) return CliResult{std::nullopt, *e};
     }
-    if (o_seed->count() > 0) {
-        std::uint64_t seed = 0;
-        if (auto e = ex::parse_seed_flag(v.seed, seed)) return CliResult{std::nullopt, *e};
-        c.sweep.seed = c.soak.seed = seed;
-    }
-    c.jobs = default_jobs();
-    if (o_jobs->count() > 0) {
-        const auto n = ex::parse_flag_integer(v.jobs, max_jobs);
-        if (!n || *n < 1) return bad_value("--jobs", v.jobs);
-        c.jobs = static_cast<std::size_t>(*n);
-    }
-    c.soak.jobs = c.jobs;
-    if (o_strategy->count() > 0) {
-        if (v.strategy == "basic") {
-            c.sweep.strategies = {ex::StrategyId::basic};
-        } else if (v.strategy == "coordination") {
-            c.sweep.strategies = {ex::StrategyId::coordination};
-        } else if (v.strategy != "all") {
-            return bad_value("--strategy", v.strategy);
-        }
-    }
-    if (o_json->count() > 0) {
-        if (auto e = check_output_path(v.json)) return CliResult{std::nullopt, *e};
-        c.json = v.json;
-    }
+    c.sweep.seed = c.soak.seed = v.integer("--seed", c.sweep.seed);
+    c.soak.jobs = c.jobs = static_cast<std::size_t>(v.integer("--jobs", programs::default_jobs()));
+    const std::string& strategy = v.text("--strategy");
+    if (strategy == "basic") c.sweep.strategies = {ex::StrategyId::basic};
+    if (strategy == "coordination") c.sweep.strategies = {ex::StrategyId::coordination};
+    if (v.given("--json")) c.json = v.text("--json");
     return CliResult{c, {}};
 }
+
+CliResult parse_cli(int argc, const char* const* argv) { return parse_cli(programs::arguments(argc, argv)); }
 
 }  // namespace swarmbot::fault_sweep

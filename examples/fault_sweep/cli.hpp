@@ -40,5 +40,7 @@ struct CliResult {
 // The arguments after the program name. Probes the --json path for writability (creating and
 // removing a file next to it) but writes nothing else.
 CliResult parse_cli(const std::vector<std::string>& args);
+// parse_cli of main's argv (argv[0] the program); for main and the fuzz target.
+CliResult parse_cli(int argc, const char* const* argv);
 
 }  // namespace swarmbot::fault_sweep

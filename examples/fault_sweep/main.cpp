@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
     // A run stopped by Ctrl-C leaves neither a partial --json nor its temporary behind.
     swarmbot::programs::remove_temporaries_on_signals();
     try {
-        const CliResult parsed = parse_cli(std::vector<std::string>(argv + 1, argv + argc));
+        const CliResult parsed = parse_cli(argc, argv);
         if (!parsed.ok()) {
             std::fprintf(stderr, "fault_sweep: %s\n", parsed.error.c_str());
             return exit_bad_input;

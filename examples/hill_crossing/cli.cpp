@@ -1,161 +1,46 @@
 // SPDX-License-Identifier: MIT
-// hill_crossing's command line. CLI11 splits the arguments into flags and values; every value
-// is taken as text and checked here, so that each error names its flag and the accepted range
-// in one line (CLI11's own messages do neither consistently).
+// hill_crossing's command line: its flag table (programs::Table, which checks each value and
+// words every error) and the rules between its flags and forms (merge, ablate, sweep, --print-fsm,
+// the lists).
 #include "cli.hpp"
 
-#include <CLI/CLI.hpp>
-
 #include <algorithm>
-#include <cctype>
-#include <charconv>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
-#include <tuple>
-#include <limits>
 #include <string_view>
 #include <system_error>
-#include <thread>
 
 #include "comma_list.hpp"
+#include "flag_table.hpp"
 #include "json_io.hpp"
-#include "output_target.hpp"
+#include "ordered_runs.hpp"
 #include "printable.hpp"
+#include "scenario_rows.hpp"
 #include "swarmbot/experiment/parameter_json.hpp"
-#include "swarmbot/experiment/scenario_flags.hpp"
 
 namespace swarmbot::hill_crossing {
 
 namespace {
 
 namespace fs = std::filesystem;
+using programs::Flag;
+namespace rows = programs::scenario_rows;
 
-// What each flag accepts, as printed in errors and --help.
-struct Accepts {
-    const char* flag;
-    const char* what;
-};
-constexpr Accepts accepted[] = {
-    {"--strategy", "one of independent, basic, preemptive, coordination, all"},
-    {"--hill-slope", "a number of degrees in [0, 60)"},
-    {"--hill-angle", "a number of degrees in [-360, 360], the ridge not within 5 deg of parallel to the start->light axis"},
-    {"--robots", "an integer in [1, 1000]"},
-    {"--robots-sweep", "group sizes, comma-separated, each an integer in [1, 1000]"},
-    {"--trials", "an integer in [1, 1000000]"},
-    {"--seed", "an integer in [0, 18446744073709551615]"},
-    {"--time-limit", "a number of seconds in (0, 86400]"},
-    {"--jobs", "an integer in [1, 1024]"},
-    {"--shard", "K/N with integers 1 <= K <= N <= 1000000"},
-    {"--json", "a writable path of a new or regular file"},
-    {"--csv", "a writable path of a new or regular file"},
-    {"--svg", "a writable path of a new or regular file"},
-    {"--replay", "a writable path of a new or regular file"},
-    {"--noise", "a number in [0, 1]"},
-    {"--print-fsm", "one of independent, basic, preemptive, coordination"},
-    {"--format", "dot or mermaid (--print-fsm); text or markdown (--list-parameters, --list-refinements)"},
-    {"--controller", "one of study, refined, both (--print-fsm: study or refined)"},
-    {"--without", "refinement names, comma-separated, or all (hill_crossing --list-refinements)"},
-    {"--only", "refinement names, comma-separated, or all (hill_crossing --list-refinements)"},
-    {"--set", "NAME=VALUE with a NAME of hill_crossing --list-parameters, VALUE in its range (its unit may follow)"},
-    {"--params", "a JSON file of {\"NAME\": number, ...} or a --json file of a run"},
-    {"FILE", "one or more --json files of one run (merge FILE... --json OUT)"},
-    {"NAME=VALUES", "a parameter of --list-parameters and comma-separated values (sweep NAME=V1,V2,...)"},
-    {"--yes", "no value: run even beyond the budget of 1e8 robot-seconds (see docs/outputs.md)"},
-};
 constexpr std::size_t max_trials = 1000000;
 constexpr std::size_t max_jobs = 1024;
 constexpr std::size_t max_shards = 1000000;
 
-const char* accepts(std::string_view flag) {
-    for (const Accepts& a : accepted)
-        if (flag == a.flag) return a.what;
-    return "see hill_crossing --help";
+bool shard_accepted(std::string_view s) {
+    const auto slash = s.find('/');
+    if (slash == std::string_view::npos) return false;
+    const auto k = ex::parse_flag_integer(s.substr(0, slash), max_shards);
+    const auto n = ex::parse_flag_integer(s.substr(slash + 1), max_shards);
+    return k && n && *k >= 1 && *k <= *n;
 }
 
-}  // namespace
-
-// Found by fuzz_cli: an argument holding a newline or a carriage return, echoed as it is, made
-// a two-line error (or one that overwrites itself on a terminal). Control bytes are shown as
-// \xNN (programs::printable) so that every error stays the one line the interface promises.
-std::string printable_argument(std::string_view text) { return programs::printable(text); }
-
-std::string in_quotes(std::string_view text) { return programs::quoted(text); }
-
-namespace {
-
-CliResult fail(std::string_view flag, const std::string& problem) {
-    CliResult r;
-    r.error.message = std::string(flag) + ": " + problem + "; expected " + accepts(flag);
-    return r;
-}
-CliResult bad_value(std::string_view flag, const std::string& value) {
-    return fail(flag, in_quotes(value) + " is not valid");
-}
-
-std::optional<std::string> check_output_path(const std::string& flag, const std::string& path) {
-    if (auto problem = programs::output_target_problem(path))
-        return flag + ": " + *problem + "; expected " + accepts(flag);
-    return std::nullopt;
-}
-
-// The flag a CLI11 parse error is about: the longest known flag named in its message.
-std::string flag_in(const std::string& message) {
-    std::string best;
-    for (const Accepts& a : accepted) {
-        const std::string f = a.flag;
-        const auto at = message.find(f);
-        if (at == std::string::npos) continue;
-        const auto after = at + f.size();
-        const bool whole = after == message.size() || !(std::isalnum(static_cast<unsigned char>(message[after])) ||
-                                                        message[after] == '-');
-        if (whole && f.size() > best.size()) best = f;
-    }
-    return best;
-}
-
-// `extras`: the arguments CLI11 left over (App::remaining), in order.
-CliResult from_parse_error(const CLI::ParseError& e, const std::vector<std::string>& extras) {
-    const std::string what = e.what();
-    if (dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-        // Found by fuzz_cli: the first extra was cut out of CLI11's message ("The following
-        // argument was not expected: X Y") up to a space, so an argument holding a space was
-        // named by its first word only. CLI11 keeps the extras as they were given: use them.
-        std::string first;
-        if (!extras.empty()) {
-            first = extras.front();
-        } else {
-            first = what.substr(what.find(": ") == std::string::npos ? 0 : what.find(": ") + 2);
-            first = first.substr(0, first.find(' '));
-        }
-        CliResult r;
-        if (!first.empty() && first[0] == '-') {
-            r.error.message =
-                printable_argument(first) + ": unknown option; see hill_crossing --help for the accepted options";
-        } else {
-            r.error.message = in_quotes(first) + ": unexpected argument; hill_crossing takes no positional arguments "
-                              "(except after merge); see hill_crossing --help";
-        }
-        return r;
-    }
-    const std::string flag = flag_in(what);
-    if (flag.empty()) {
-        CliResult r;
-        r.error.message = printable_argument(what) + "; see hill_crossing --help";
-        return r;
-    }
-    if (dynamic_cast<const CLI::RequiredError*>(&e) != nullptr) return fail(flag, "required");
-    if (what.find("At Most") != std::string::npos) return fail(flag, "given more than once");
-    return fail(flag, "missing value");
-}
-
-struct Values {
-    std::string strategy, hill_slope, hill_angle, robots, robots_sweep, trials, seed, time_limit, jobs, shard, json, csv, svg,
-        replay, noise, print_fsm, format, merge_json, controller, without, only, params;
-    std::vector<std::string> merge_files, sets, sweep_args;
-    bool list_refinements = false, list_parameters = false, yes = false;
-};
+bool any_text(std::string_view) { return true; }
 
 const char* footer() {
     return "Without --hill-slope, --hill-angle or --robots it runs the default matrix: the strategies chosen\n"
@@ -188,67 +73,109 @@ const char* footer() {
            "  hill_crossing --list-parameters [--format text|markdown]   every parameter, unit, value, source";
 }
 
+Flag refinement_row(const char* name, const char* help) {
+    return {name, "NAMES", help,
+            programs::matching("refinement names, comma-separated, or all (hill_crossing --list-refinements)", any_text)};
+}
+
+programs::Table make_table() {
+    programs::Table t;
+    t.program = "hill_crossing";
+    t.summary = "hill_crossing: the study's comparison of four self-assembly strategies crossing a hill,\n"
+                "on the kinematic mock, for the study's controller and the refined one.";
+    t.usage = "[merge|ablate|sweep] [OPTIONS]";
+    t.footer = footer();
+    t.commands = {{"merge", "combine --json files of the shards of one run into one file"},
+                  {"ablate", "measure each refinement: paired trials with and without it"},
+                  {"sweep", "run once per value of a parameter (the calibration command)"}};
+    const programs::Accepts output = programs::path_to_write();
+    t.flags = {
+        rows::strategy("strategy to run; default all", {"all"}),
+        rows::hill_slope("hill slope, 0 = flat; default 0"),
+        rows::hill_angle("ridge orientation, 0 = met straight on; default 0"),
+        rows::robots("s-bots per trial; default 3"),
+        {"--robots-sweep", "N,N,...", "run the scenarios once per group size",
+         programs::comma_list("group sizes, comma-separated, each an integer in [1, 1000]",
+                              [](std::string_view s) { return ex::parse_flag_integer(s, ex::max_robots).value_or(0) >= 1; })},
+        {"--trials", "N", "trials per strategy and scenario; default 20", programs::integer_in(1, max_trials)},
+        rows::seed("base seed: trial i uses S + i; default 1"),
+        rows::time_limit("simulated time limit per trial; default 600"),
+        {"--jobs", "N", "trials run in parallel; default the number of cores", programs::integer_in(1, max_jobs)},
+        {"--shard", "K/N", "run only the K-th of N disjoint slices of the trial list",
+         programs::matching("K/N with integers 1 <= K <= N <= 1000000", shard_accepted)},
+        {"--json", "FILE", "write config, trials and summary as JSON (merge: the merged output)", output},
+        {"--csv", "FILE", "write one row per trial as CSV", output},
+        {"--svg", "FILE", "write success-rate bars and completion-time box plots as SVG", output},
+        {"--replay", "FILE.html", "write an animated replay of the first trial", output},
+        rows::noise("sensor noise level; default 0"),
+        {"--print-fsm", "STRATEGY", "print the strategy's state machine and exit", rows::strategy("").accepts},
+        {"--format", "FORMAT", "output format of --print-fsm (default dot) and the lists (default text)",
+         programs::one_of({"dot", "mermaid", "text", "markdown"},
+                          "dot or mermaid (--print-fsm); text or markdown (--list-parameters, --list-refinements)")},
+        {"--controller", "NAME", "which controller family runs; default both",
+         programs::one_of({"study", "refined", "both"}, "one of study, refined, both (--print-fsm: study or refined)")},
+        refinement_row("--without", "the refined controller without these refinements"),
+        refinement_row("--only", "the study's controller plus just these refinements (ablate: measure just these)"),
+        {"--set", "NAME=VALUE", "set a parameter; repeatable, after --params",
+         programs::matching("NAME=VALUE with a NAME of hill_crossing --list-parameters, VALUE in its range (its unit may follow)",
+                            any_text),
+         true},
+        {"--params", "FILE.json", "set parameters from a file, before --set",
+         programs::matching("a JSON file of {\"NAME\": number, ...} or a --json file of a run", any_text)},
+        {"--list-refinements", "", "list every refinement and exit", programs::no_value("no value")},
+        {"--list-parameters", "", "list every parameter and exit", programs::no_value("no value")},
+        {"--yes", "", "run even if the run may take beyond the budget (see below)",
+         programs::no_value("no value: run even beyond the budget of 1e8 robot-seconds (see docs/outputs.md)")},
+        {"FILE", "", "shard files written by --json",
+         programs::Accepts{"one or more --json files of one run (merge FILE... --json OUT)",
+                           [](std::string_view f) -> std::optional<std::string> {
+                               std::error_code ec;
+                               if (fs::is_regular_file(std::string(f), ec)) return std::nullopt;
+                               return programs::quoted(f) + " is not a readable file";
+                           }},
+         true, true, "merge"},
+        {"NAME=VALUES", "", "a parameter and comma-separated values",
+         programs::matching("a parameter of --list-parameters and comma-separated values (sweep NAME=V1,V2,...)", any_text), false,
+         true, "sweep"},
+    };
+    return t;
+}
+
 }  // namespace
 
-std::size_t default_jobs() {
-    const unsigned n = std::thread::hardware_concurrency();
-    return n == 0 ? 1 : n;
+const programs::Table& cli_table() {
+    static const programs::Table t = make_table();
+    return t;
 }
 
 namespace {
 
-// The options of the main form; subcommands fall through to them (ablate, sweep).
-struct Options {
-    CLI::Option *strategy, *slope, *angle, *robots, *robots_sweep, *trials, *seed, *time, *jobs, *shard, *json, *csv, *svg, *replay, *noise,
-        *fsm, *format, *controller, *without, *only, *set, *params, *list_refinements, *list_parameters, *yes;
-};
-
-void add_options(CLI::App& app, Values& v, Options& o) {
-    auto text = [&](const char* flag, std::string& target, const char* type, const char* help) {
-        return app.add_option(flag, target, std::string(help) + " (" + accepts(flag) + ")")->type_name(type);
-    };
-    o.strategy = text("--strategy", v.strategy, "NAME", "strategy to run; default all");
-    o.slope = text("--hill-slope", v.hill_slope, "DEG", "hill slope, 0 = flat; default 0");
-    o.angle = text("--hill-angle", v.hill_angle, "DEG", "ridge orientation, 0 = met straight on; default 0");
-    o.robots = text("--robots", v.robots, "N", "s-bots per trial; default 3");
-    o.robots_sweep = text("--robots-sweep", v.robots_sweep, "N,N,...", "run the scenarios once per group size");
-    o.trials = text("--trials", v.trials, "N", "trials per strategy and scenario; default 20");
-    o.seed = text("--seed", v.seed, "S", "base seed: trial i uses S + i; default 1");
-    o.time = text("--time-limit", v.time_limit, "SECONDS", "simulated time limit per trial; default 600");
-    o.jobs = text("--jobs", v.jobs, "N", "trials run in parallel; default the number of cores");
-    o.shard = text("--shard", v.shard, "K/N", "run only the K-th of N disjoint slices of the trial list");
-    o.json = text("--json", v.json, "FILE", "write config, trials and summary as JSON");
-    o.csv = text("--csv", v.csv, "FILE", "write one row per trial as CSV");
-    o.svg = text("--svg", v.svg, "FILE", "write success-rate bars and completion-time box plots as SVG");
-    o.replay = text("--replay", v.replay, "FILE.html", "write an animated replay of the first trial");
-    o.noise = text("--noise", v.noise, "LEVEL", "sensor noise level; default 0");
-    o.fsm = text("--print-fsm", v.print_fsm, "STRATEGY", "print the strategy's state machine and exit");
-    o.format = text("--format", v.format, "FORMAT", "output format of --print-fsm (default dot) and the lists (default text)");
-    o.controller = text("--controller", v.controller, "NAME", "which controller family runs; default both");
-    o.without = text("--without", v.without, "NAMES", "the refined controller without these refinements");
-    o.only = text("--only", v.only, "NAMES", "the study's controller plus just these refinements (ablate: measure just these)");
-    o.set = app.add_option("--set", v.sets, std::string("set a parameter; repeatable, after --params (") + accepts("--set") + ")")
-                ->type_name("NAME=VALUE")
-                ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    o.params = text("--params", v.params, "FILE.json", "set parameters from a file, before --set");
-    o.list_refinements = app.add_flag("--list-refinements", v.list_refinements, "list every refinement and exit");
-    o.list_parameters = app.add_flag("--list-parameters", v.list_parameters, "list every parameter and exit");
-    o.yes = app.add_flag("--yes", v.yes, "run even if the run may take beyond the budget (see below)");
-}
-
-// Every option of a run (what merge, --print-fsm and the lists do not accept).
-std::vector<std::pair<CLI::Option*, const char*>> run_flags(const Options& o) {
-    return {{o.strategy, "--strategy"}, {o.slope, "--hill-slope"}, {o.angle, "--hill-angle"}, {o.robots, "--robots"},
-            {o.robots_sweep, "--robots-sweep"}, {o.trials, "--trials"},     {o.seed, "--seed"},        {o.time, "--time-limit"},  {o.jobs, "--jobs"},
-            {o.shard, "--shard"},       {o.json, "--json"},        {o.csv, "--csv"},          {o.svg, "--svg"},
-            {o.replay, "--replay"},     {o.noise, "--noise"},      {o.without, "--without"},  {o.only, "--only"},
-            {o.set, "--set"},           {o.params, "--params"},    {o.yes, "--yes"}};
-}
+const programs::Table& table() { return cli_table(); }
 
 CliResult error_result(const std::string& message) {
     CliResult r;
     r.error.message = message;
     return r;
+}
+CliResult fail(std::string_view flag, std::string_view problem) { return error_result(table().error(flag, problem)); }
+CliResult bad_value(std::string_view flag, std::string_view value) { return error_result(table().invalid(flag, value)); }
+
+// Every option of a run (what merge, --print-fsm and the lists do not accept), in table order.
+constexpr const char* run_flags[] = {"--strategy", "--hill-slope", "--hill-angle", "--robots", "--robots-sweep", "--trials",
+                                     "--seed",     "--time-limit", "--jobs",       "--shard",  "--json",         "--csv",
+                                     "--svg",      "--replay",     "--noise",      "--without", "--only",        "--set",
+                                     "--params",   "--yes"};
+
+// The first of `flags` given, or nullptr.
+const char* first_given(const programs::Values& v, std::initializer_list<const char*> flags) {
+    for (const char* f : flags)
+        if (v.given(f)) return f;
+    return nullptr;
+}
+const char* first_run_flag(const programs::Values& v) {
+    for (const char* f : run_flags)
+        if (v.given(f)) return f;
+    return nullptr;
 }
 
 // Refinement names, comma-separated; nullopt names the first unknown one in `error`.
@@ -261,7 +188,7 @@ std::optional<Refinements> parse_refinement_names(std::string_view flag, const s
         } else if (parse_refinement(name, r)) {
             set = set.with(r);
         } else {
-            error = fail(flag, in_quotes(name) + " is not a refinement").error.message;
+            error = table().error(flag, programs::quoted(name) + " is not a refinement");
             return std::nullopt;
         }
     }
@@ -269,24 +196,16 @@ std::optional<Refinements> parse_refinement_names(std::string_view flag, const s
 }
 
 // --controller, --without, --only of a run.
-std::optional<std::string> parse_controllers(const Values& v, const Options& o, RunConfig& cfg) {
-    if (o.without->count() > 0 && o.only->count() > 0) return fail("--only", "not accepted with --without").error.message;
-    bool study = true, refined = true;
-    if (o.controller->count() > 0) {
-        if (v.controller == "study") {
-            refined = false;
-        } else if (v.controller == "refined") {
-            study = false;
-        } else if (v.controller != "both") {
-            return bad_value("--controller", v.controller).error.message;
-        }
-    }
+std::optional<std::string> parse_controllers(const programs::Values& v, RunConfig& cfg) {
+    if (v.given("--without") && v.given("--only")) return table().error("--only", "not accepted with --without");
+    const std::string& family = v.text("--controller");
+    const bool study = family != "refined", refined = family != "study";
     Refinements on = Refinements::all();
     std::string error;
-    for (auto [opt, flag, list] : {std::tuple{o.without, "--without", &v.without}, std::tuple{o.only, "--only", &v.only}}) {
-        if (opt->count() == 0) continue;
-        if (!refined) return fail(flag, "not accepted with --controller study (it changes the refined controller)").error.message;
-        const auto set = parse_refinement_names(flag, *list, error);
+    for (const char* flag : {"--without", "--only"}) {
+        if (!v.given(flag)) continue;
+        if (!refined) return table().error(flag, "not accepted with --controller study (it changes the refined controller)");
+        const auto set = parse_refinement_names(flag, v.text(flag), error);
         if (!set) return error;
         on = std::string_view(flag) == "--without" ? Refinements::from_bits(Refinements::all().bits() & ~set->bits()) : *set;
     }
@@ -297,18 +216,19 @@ std::optional<std::string> parse_controllers(const Values& v, const Options& o, 
 }
 
 // --params FILE, then every --set NAME=VALUE, then the mock's checks on every scenario's world.
-std::optional<std::string> parse_settings(const Values& v, const Options& o, RunConfig& cfg) {
-    if (o.params->count() > 0) {
-        std::ifstream in(v.params, std::ios::binary);
-        if (!in) return fail("--params", in_quotes(v.params) + " cannot be read").error.message;
+std::optional<std::string> parse_settings(const programs::Values& v, RunConfig& cfg) {
+    if (v.given("--params")) {
+        const std::string& path = v.text("--params");
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return table().error("--params", programs::quoted(path) + " cannot be read");
         std::ostringstream text;
         text << in.rdbuf();
         const json doc = json::parse(text.str(), nullptr, false);
-        if (doc.is_discarded()) return fail("--params", in_quotes(v.params) + " is not valid JSON").error.message;
-        if (auto e = ex::parameters_from_json(doc, cfg.settings)) return "--params: " + printable_argument(*e);
+        if (doc.is_discarded()) return table().error("--params", programs::quoted(path) + " is not valid JSON");
+        if (auto e = ex::parameters_from_json(doc, cfg.settings)) return "--params: " + programs::printable(*e);
     }
-    for (const std::string& assignment : v.sets) {
-        if (auto e = ex::apply_setting(cfg.settings, assignment)) return "--set: " + printable_argument(*e);
+    for (const std::string& assignment : v.all("--set")) {
+        if (auto e = ex::apply_setting(cfg.settings, assignment)) return "--set: " + programs::printable(*e);
     }
     for (const ex::Scenario& sc : cfg.scenarios) {
         if (auto e = ex::check_world_settings(cfg.settings, sc, cfg.seed)) return "--set: " + *e + "; expected a consistent model";
@@ -316,209 +236,137 @@ std::optional<std::string> parse_settings(const Values& v, const Options& o, Run
     return std::nullopt;
 }
 
-// --robots-sweep's list: group sizes in [1, max_robots], comma-separated, none repeated.
-std::optional<std::vector<std::size_t>> parse_group_sizes(const std::string& text) {
-    std::vector<std::size_t> sizes;
-    for (const std::string& item : programs::comma_items(text)) {
-        const auto n = ex::parse_flag_integer(item, ex::max_robots);
-        if (!n || *n < 1 || std::find(sizes.begin(), sizes.end(), *n) != sizes.end()) return std::nullopt;
-        sizes.push_back(static_cast<std::size_t>(*n));
-    }
-    return sizes;
-}
-
-// Each scenario once per group size, size-major (the findings table's column order).
-std::vector<ex::Scenario> sized_scenarios(const std::vector<ex::Scenario>& scenarios, const std::vector<std::size_t>& sizes) {
+// Each scenario once per group size of --robots-sweep (checked by its row), size-major (the
+// findings table's column order).
+std::vector<ex::Scenario> sized_scenarios(const std::vector<ex::Scenario>& scenarios, const std::string& sizes) {
     std::vector<ex::Scenario> out;
-    for (std::size_t n : sizes) {
+    for (const std::string& n : programs::comma_items(sizes)) {
         for (ex::Scenario sc : scenarios) {
-            sc.robots = n;
+            sc.robots = static_cast<std::size_t>(ex::parse_flag_integer(n, ex::max_robots).value_or(1));
             out.push_back(sc);
         }
     }
     return out;
 }
 
-// The scenario flags, --trials, --seed, --jobs and --shard of a run.
-std::optional<std::string> parse_trials(const Values& v, const Options& o, Cli& c,
-                                        const std::vector<ex::Scenario>& default_scenarios, std::size_t default_trials) {
+// The scenario flags, --trials, --seed, --jobs and --shard of a run (each value checked by its row).
+std::optional<std::string> parse_trials(const programs::Values& v, Cli& c, const std::vector<ex::Scenario>& default_scenarios) {
     RunConfig& cfg = c.config;
-    if (o.strategy->count() > 0 && v.strategy != "all") {
-        auto s = ex::parse_strategy(v.strategy);
-        if (!s) return bad_value("--strategy", v.strategy).error.message;
-        cfg.strategies = {*s};
+    if (v.given("--strategy") && v.text("--strategy") != "all") {
+        cfg.strategies = {*ex::parse_strategy(v.text("--strategy"))};
     } else {
         cfg.strategies.assign(std::begin(ex::all_strategies), std::end(ex::all_strategies));
     }
     ex::Scenario one{};  // defaults: flat, angle 0, 3 s-bots
-    if (o.slope->count() > 0) {
-        auto x = ex::parse_flag_number(v.hill_slope);
-        if (!x || *x < 0.0 || *x >= ex::max_hill_slope_deg) return bad_value("--hill-slope", v.hill_slope).error.message;
-        one.hill_slope_deg = *x;
+    programs::apply_scenario_rows(v, one);
+    const bool single = v.given("--hill-slope") || v.given("--hill-angle") || v.given("--robots");
+    cfg.scenarios = single ? std::vector<ex::Scenario>{one} : default_scenarios;
+    if (v.given("--robots-sweep")) {
+        if (v.given("--robots")) return table().error("--robots-sweep", "not accepted with --robots");
+        cfg.scenarios = sized_scenarios(cfg.scenarios, v.text("--robots-sweep"));
     }
-    if (o.angle->count() > 0) {
-        auto x = ex::parse_flag_number(v.hill_angle);
-        if (!x || !ex::hill_angle_accepted(*x)) return bad_value("--hill-angle", v.hill_angle).error.message;
-        one.hill_angle_deg = *x;
+    for (ex::Scenario& sc : cfg.scenarios) {
+        sc.time_limit_s = v.number("--time-limit", sc.time_limit_s);
+        sc.noise = v.number("--noise", sc.noise);
     }
-    if (o.robots->count() > 0) {
-        auto n = ex::parse_flag_integer(v.robots, ex::max_robots);
-        if (!n || *n < 1) return bad_value("--robots", v.robots).error.message;
-        one.robots = static_cast<std::size_t>(*n);
-    }
-    cfg.scenarios = o.slope->count() + o.angle->count() + o.robots->count() > 0 ? std::vector<ex::Scenario>{one} : default_scenarios;
-    if (o.robots_sweep->count() > 0) {
-        if (o.robots->count() > 0) return fail("--robots-sweep", "not accepted with --robots").error.message;
-        const auto sizes = parse_group_sizes(v.robots_sweep);
-        if (!sizes) return bad_value("--robots-sweep", v.robots_sweep).error.message;
-        cfg.scenarios = sized_scenarios(cfg.scenarios, *sizes);
-    }
-    if (o.time->count() > 0) {
-        auto x = ex::parse_flag_number(v.time_limit);
-        if (!x || !(*x > 0.0) || *x > ex::max_time_limit_s) return bad_value("--time-limit", v.time_limit).error.message;
-        for (ex::Scenario& sc : cfg.scenarios) sc.time_limit_s = *x;
-    }
-    if (o.noise->count() > 0) {
-        auto x = ex::parse_flag_number(v.noise);
-        if (!x || *x < 0.0 || *x > 1.0) return bad_value("--noise", v.noise).error.message;
-        for (ex::Scenario& sc : cfg.scenarios) sc.noise = *x;
-    }
-    cfg.trials_per_cell = default_trials;
-    if (o.trials->count() > 0) {
-        auto n = ex::parse_flag_integer(v.trials, max_trials);
-        if (!n || *n < 1) return bad_value("--trials", v.trials).error.message;
-        cfg.trials_per_cell = static_cast<std::size_t>(*n);
-    }
-    if (o.seed->count() > 0) {
-        auto n = ex::parse_flag_integer(v.seed, std::numeric_limits<std::uint64_t>::max());
-        if (!n) return bad_value("--seed", v.seed).error.message;
-        cfg.seed = *n;
-    }
-    c.jobs = default_jobs();
-    if (o.jobs->count() > 0) {
-        auto n = ex::parse_flag_integer(v.jobs, max_jobs);
-        if (!n || *n < 1) return bad_value("--jobs", v.jobs).error.message;
-        c.jobs = static_cast<std::size_t>(*n);
-    }
-    if (o.shard->count() > 0) {
-        const auto slash = v.shard.find('/');
-        if (slash == std::string::npos) return bad_value("--shard", v.shard).error.message;
-        auto k = ex::parse_flag_integer(std::string_view(v.shard).substr(0, slash), max_shards);
-        auto n = ex::parse_flag_integer(std::string_view(v.shard).substr(slash + 1), max_shards);
-        if (!k || !n || *k < 1 || *n < 1 || *k > *n) return bad_value("--shard", v.shard).error.message;
-        cfg.shard_k = static_cast<std::size_t>(*k);
-        cfg.shard_n = static_cast<std::size_t>(*n);
+    cfg.trials_per_cell = static_cast<std::size_t>(v.integer("--trials", ex::default_trials_per_cell));
+    cfg.seed = v.integer("--seed", cfg.seed);
+    c.jobs = static_cast<std::size_t>(v.integer("--jobs", programs::default_jobs()));
+    if (v.given("--shard")) {
+        const std::string& shard = v.text("--shard");
+        const auto slash = shard.find('/');
+        cfg.shard_k = static_cast<std::size_t>(*ex::parse_flag_integer(std::string_view(shard).substr(0, slash), max_shards));
+        cfg.shard_n = static_cast<std::size_t>(*ex::parse_flag_integer(std::string_view(shard).substr(slash + 1), max_shards));
     }
     // Every scenario must make a valid mock world (e.g. the s-bots must fit in the start zone).
-    const char* robots_flag = o.robots_sweep->count() > 0 ? "--robots-sweep" : "--robots";
+    const char* robots_flag = v.given("--robots-sweep") ? "--robots-sweep" : "--robots";
     for (const ex::Scenario& sc : cfg.scenarios) {
         if (auto e = ex::check_scenario_world(sc, cfg.seed, {}, robots_flag)) return *e;
     }
     return std::nullopt;
 }
 
-// Output files: each writable, no two the same file.
-std::optional<std::string> parse_outputs(Values& v, const Options& o, Cli& c) {
-    const std::vector<std::tuple<const char*, std::string*, CLI::Option*, std::optional<std::string>*>> outs = {
-        {"--json", &v.json, o.json, &c.outputs.json},
-        {"--csv", &v.csv, o.csv, &c.outputs.csv},
-        {"--svg", &v.svg, o.svg, &c.outputs.svg},
-        {"--replay", &v.replay, o.replay, &c.outputs.replay}};
+// Output files (each checked writable by its row): no two the same file.
+std::optional<std::string> parse_outputs(const programs::Values& v, Cli& c) {
+    const std::pair<const char*, std::optional<std::string>*> outs[] = {
+        {"--json", &c.outputs.json}, {"--csv", &c.outputs.csv}, {"--svg", &c.outputs.svg}, {"--replay", &c.outputs.replay}};
     std::vector<std::pair<const char*, fs::path>> seen;
-    for (const auto& [flag, path, opt, target] : outs) {
-        if (opt->count() == 0) continue;
-        if (auto e = check_output_path(flag, *path)) return *e;
+    for (const auto& [flag, target] : outs) {
+        if (!v.given(flag)) continue;
+        const std::string& path = v.text(flag);
         std::error_code ec;
         // Absolute first: weakly_canonical leaves a path none of whose prefixes exists as it is,
         // so "--json out.json --csv ./out.json" would pass as two files.
-        const fs::path canon = fs::weakly_canonical(fs::absolute(*path, ec), ec);
+        const fs::path canon = fs::weakly_canonical(fs::absolute(path, ec), ec);
         for (const auto& [other_flag, other] : seen)
-            if (canon == other) return fail(flag, "same file as " + std::string(other_flag)).error.message;
+            if (canon == other) return table().error(flag, "same file as " + std::string(other_flag));
         seen.emplace_back(flag, canon);
-        *target = *path;
+        *target = path;
     }
     return std::nullopt;
 }
 
-CliResult parse_merge(const Values& v, const Options& o) {
-    for (auto [opt, flag] : run_flags(o))
-        if (opt->count() > 0) return fail(flag, "not accepted before merge (merge takes FILE... --json OUT)");
-    for (auto [opt, flag] : {std::pair{o.fsm, "--print-fsm"}, std::pair{o.format, "--format"}, std::pair{o.controller, "--controller"}})
-        if (opt->count() > 0) return fail(flag, "not accepted with merge");
-    if (auto e = check_output_path("--json", v.merge_json)) return error_result(*e);
-    for (const std::string& f : v.merge_files) {
-        std::error_code ec;
-        if (!fs::is_regular_file(f, ec))
-            return error_result("merge: " + in_quotes(f) + " is not a readable file; expected --json files of one run");
-    }
+CliResult parse_merge(const programs::Values& v) {
+    for (const char* flag : run_flags)
+        if (std::string_view(flag) != "--json" && v.given(flag))
+            return fail(flag, "not accepted with merge (merge takes FILE... --json OUT)");
+    if (const char* flag = first_given(v, {"--print-fsm", "--format", "--controller", "--list-refinements", "--list-parameters"}))
+        return fail(flag, "not accepted with merge");
+    if (!v.given("--json")) return fail("--json", "required with merge (the merged output)");
     Cli c;
     c.mode = Mode::merge;
-    c.merge_inputs = v.merge_files;
-    c.merge_output = v.merge_json;
+    c.merge_inputs = v.all("FILE");
+    c.merge_output = v.text("--json");
     return CliResult{c, {}};
 }
 
-CliResult parse_print_fsm(const Values& v, const Options& o) {
-    for (auto [opt, flag] : run_flags(o))
-        if (opt->count() > 0) return fail(flag, "not accepted with --print-fsm (it prints a diagram and runs nothing)");
+CliResult parse_print_fsm(const programs::Values& v) {
+    if (const char* flag = first_run_flag(v))
+        return fail(flag, "not accepted with --print-fsm (it prints a diagram and runs nothing)");
+    if (const char* flag = first_given(v, {"--list-refinements", "--list-parameters"}))
+        return fail(flag, "not accepted with --print-fsm");
     Cli c;
     c.mode = Mode::print_fsm;
-    auto s = ex::parse_strategy(v.print_fsm);
-    if (!s) return bad_value("--print-fsm", v.print_fsm);
-    c.fsm_strategy = *s;
-    if (o.controller->count() > 0) {
-        auto f = ex::parse_family(v.controller);
-        if (!f) return fail("--controller", in_quotes(v.controller) + " is not valid with --print-fsm (study or refined)");
+    c.fsm_strategy = *ex::parse_strategy(v.text("--print-fsm"));
+    if (v.given("--controller")) {
+        auto f = ex::parse_family(v.text("--controller"));
+        if (!f) return fail("--controller", programs::quoted(v.text("--controller")) + " is not valid with --print-fsm (study or refined)");
         c.fsm_family = *f;
     }
-    if (o.format->count() > 0) {
-        if (v.format == "dot") {
-            c.fsm_format = FsmFormat::dot;
-        } else if (v.format == "mermaid") {
-            c.fsm_format = FsmFormat::mermaid;
-        } else {
-            return bad_value("--format", v.format);
-        }
-    }
+    const std::string& format = v.text("--format");
+    if (format == "text" || format == "markdown") return bad_value("--format", format);
+    c.fsm_format = format == "mermaid" ? FsmFormat::mermaid : FsmFormat::dot;
     return CliResult{c, {}};
 }
 
-CliResult parse_list(const Values& v, const Options& o) {
-    if (o.list_refinements->count() > 0 && o.list_parameters->count() > 0)
+CliResult parse_list(const programs::Values& v) {
+    if (v.given("--list-refinements") && v.given("--list-parameters"))
         return fail("--list-parameters", "not accepted with --list-refinements");
-    const char* which = o.list_refinements->count() > 0 ? "--list-refinements" : "--list-parameters";
-    for (auto [opt, flag] : run_flags(o))
-        if (opt->count() > 0) return fail(flag, std::string("not accepted with ") + which + " (it lists and runs nothing)");
-    for (auto [opt, flag] : {std::pair{o.fsm, "--print-fsm"}, std::pair{o.controller, "--controller"}})
-        if (opt->count() > 0) return fail(flag, std::string("not accepted with ") + which);
+    const char* which = v.given("--list-refinements") ? "--list-refinements" : "--list-parameters";
+    if (const char* flag = first_run_flag(v))
+        return fail(flag, std::string("not accepted with ") + which + " (it lists and runs nothing)");
+    if (const char* flag = first_given(v, {"--controller"})) return fail(flag, std::string("not accepted with ") + which);
     Cli c;
-    c.mode = o.list_refinements->count() > 0 ? Mode::list_refinements : Mode::list_parameters;
-    if (o.format->count() > 0) {
-        if (v.format == "text") {
-            c.list_format = ListFormat::text;
-        } else if (v.format == "markdown") {
-            c.list_format = ListFormat::markdown;
-        } else {
-            return bad_value("--format", v.format);
-        }
-    }
+    c.mode = v.given("--list-refinements") ? Mode::list_refinements : Mode::list_parameters;
+    const std::string& format = v.text("--format");
+    if (format == "dot" || format == "mermaid") return bad_value("--format", format);
+    c.list_format = format == "markdown" ? ListFormat::markdown : ListFormat::text;
     return CliResult{c, {}};
 }
 
 // sweep's NAME=V1,V2,...: the parameter must exist; each value is checked by --set's rules.
-std::optional<std::string> parse_sweep(const Values& v, Cli& c) {
-    if (v.sweep_args.size() != 1) return fail("NAME=VALUES", "sweep takes one NAME=V1,V2,...").error.message;
-    const std::string& arg = v.sweep_args.front();
+std::optional<std::string> parse_sweep(const programs::Values& v, Cli& c) {
+    const std::string& arg = v.text("NAME=VALUES");
     const auto eq = arg.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
-        return fail("NAME=VALUES", in_quotes(arg) + " is not NAME=V1,V2,...").error.message;
+        return table().error("NAME=VALUES", programs::quoted(arg) + " is not NAME=V1,V2,...");
     c.sweep_parameter = arg.substr(0, eq);
     const ex::SettingRef ref = ex::find_setting(c.sweep_parameter);
-    if (!ref.found()) return fail("NAME=VALUES", in_quotes(c.sweep_parameter) + " is not a parameter").error.message;
+    if (!ref.found()) return table().error("NAME=VALUES", programs::quoted(c.sweep_parameter) + " is not a parameter");
     for (const std::string& value : programs::comma_items(std::string_view(arg).substr(eq + 1))) {
         c.sweep_values.push_back(value);
         ex::Settings probe = c.config.settings;
-        if (auto e = ex::set_parameter(probe, ref, c.sweep_values.back())) return "sweep: " + printable_argument(*e);
+        if (auto e = ex::set_parameter(probe, ref, c.sweep_values.back())) return "sweep: " + programs::printable(*e);
         for (const ex::Scenario& sc : c.config.scenarios) {
             if (auto e = ex::check_world_settings(probe, sc, c.config.seed)) return "sweep: " + *e + "; expected a consistent model";
         }
@@ -534,102 +382,67 @@ std::vector<ex::Scenario> steep_cells() {
     return out;
 }
 
-}  // namespace
-
-CliResult parse_cli(const std::vector<std::string>& args) {
-    Values v;
-    CLI::App app{"hill_crossing: the study's comparison of four self-assembly strategies crossing a hill,\n"
-                 "on the kinematic mock, for the study's controller and the refined one.",
-                 "hill_crossing"};
-    app.footer(footer());
-    app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::Throw);
-    Options o{};
-    add_options(app, v, o);
-
-    CLI::App* merge = app.add_subcommand("merge", "Combine --json files of the shards of one run into one file");
-    merge->add_option("FILE", v.merge_files, "shard files written by --json")->required()->expected(1, -1);
-    merge->add_option("--json", v.merge_json, "merged output (a writable file path)")->type_name("OUT")->required();
-    CLI::App* ablate = app.add_subcommand("ablate", "Measure each refinement: paired trials with and without it")->fallthrough();
-    CLI::App* sweep = app.add_subcommand("sweep", "Run once per value of a parameter (the calibration command)")->fallthrough();
-    sweep->add_option("NAME=VALUES", v.sweep_args, "a parameter and comma-separated values")->required()->expected(1, -1);
-    app.require_subcommand(0, 1);
-
-    // A flag whose value is missing ("--trials --seed 3", or "--trials" last): CLI11 would take
-    // the next flag as the value and then complain about the wrong argument, so catch it here.
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const auto is_flag = [](const std::string& a) {
-            if (a == "-h" || a == "--help" || a == "--list-refinements" || a == "--list-parameters" || a == "--yes") return true;
-            for (const Accepts& x : accepted)
-                if (a == x.flag || a.rfind(std::string(x.flag) + "=", 0) == 0) return true;
-            return false;
-        };
-        for (const Accepts& x : accepted) {
-            if (x.flag[0] != '-' || args[i] != x.flag || std::string_view(x.flag) == "--yes") continue;
-            if (i + 1 == args.size() || is_flag(args[i + 1])) return fail(x.flag, "missing value");
-        }
+// The flags a form refuses: ablate runs its own pairs of controllers; sweep writes its own table.
+std::optional<std::string> refused_by_form(const programs::Values& v, Mode mode) {
+    if (mode == Mode::ablate) {
+        if (const char* flag = first_given(v, {"--controller", "--without", "--shard", "--csv", "--svg", "--replay"}))
+            return table().error(flag, "not accepted with ablate (it runs its own pairs of controllers)");
     }
-
-    std::vector<std::string> storage{"hill_crossing"};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& s : storage) argv.push_back(s.data());
-
-    try {
-        app.parse(static_cast<int>(argv.size()), argv.data());
-    } catch (const CLI::CallForHelp&) {
-        Cli c;
-        c.mode = Mode::help;
-        c.help = merge->parsed() ? merge->help() : ablate->parsed() ? ablate->help() : sweep->parsed() ? sweep->help() : app.help();
-        return CliResult{c, {}};
-    } catch (const CLI::CallForAllHelp&) {
-        Cli c;
-        c.mode = Mode::help;
-        c.help = app.help("", CLI::AppFormatMode::All);
-        return CliResult{c, {}};
-    } catch (const CLI::ParseError& e) {
-        return from_parse_error(e, app.remaining(true));
+    if (mode == Mode::sweep) {
+        if (const char* flag = first_given(v, {"--shard", "--csv", "--svg", "--replay"}))
+            return table().error(flag, "not accepted with sweep");
     }
+    return std::nullopt;
+}
 
-    if (merge->parsed()) return parse_merge(v, o);
-    if (o.fsm->count() > 0) return parse_print_fsm(v, o);
-    if (o.list_refinements->count() > 0 || o.list_parameters->count() > 0) return parse_list(v, o);
-    if (o.format->count() > 0) return fail("--format", "only with --print-fsm, --list-parameters or --list-refinements");
-
+// A run, ablate or sweep.
+CliResult parse_run(const programs::Values& v, Mode mode) {
     Cli c;
-    c.mode = ablate->parsed() ? Mode::ablate : sweep->parsed() ? Mode::sweep : Mode::run;
-    c.yes = v.yes;
-    if (c.mode == Mode::ablate) {
-        for (auto [opt, flag] : {std::pair{o.controller, "--controller"}, std::pair{o.without, "--without"},
-                                 std::pair{o.shard, "--shard"}, std::pair{o.csv, "--csv"}, std::pair{o.svg, "--svg"},
-                                 std::pair{o.replay, "--replay"}})
-            if (opt->count() > 0) return fail(flag, "not accepted with ablate (it runs its own pairs of controllers)");
-    }
-    if (c.mode == Mode::sweep) {
-        for (auto [opt, flag] : {std::pair{o.shard, "--shard"}, std::pair{o.csv, "--csv"}, std::pair{o.svg, "--svg"},
-                                 std::pair{o.replay, "--replay"}})
-            if (opt->count() > 0) return fail(flag, "not accepted with sweep");
-    }
-    const bool ablating = c.mode == Mode::ablate;
+    c.mode = mode;
+    c.yes = v.given("--yes");
+    if (auto e = refused_by_form(v, mode)) return error_result(*e);
+    const bool ablating = mode == Mode::ablate;
     const std::vector<ex::Scenario> defaults =
         ablating ? steep_cells() : std::vector<ex::Scenario>(std::begin(ex::default_scenarios), std::end(ex::default_scenarios));
-    if (auto e = parse_trials(v, o, c, defaults, ex::default_trials_per_cell)) return error_result(*e);
+    if (auto e = parse_trials(v, c, defaults)) return error_result(*e);
     if (ablating) {
         c.ablated = Refinements::all();
         std::string error;
-        if (o.only->count() > 0) {
-            const auto set = parse_refinement_names("--only", v.only, error);
+        if (v.given("--only")) {
+            const auto set = parse_refinement_names("--only", v.text("--only"), error);
             if (!set) return error_result(error);
             c.ablated = *set;
         }
-    } else if (auto e = parse_controllers(v, o, c.config)) {
+    } else if (auto e = parse_controllers(v, c.config)) {
         return error_result(*e);
     }
-    if (auto e = parse_settings(v, o, c.config)) return error_result(*e);
-    if (c.mode == Mode::sweep) {
+    if (auto e = parse_settings(v, c.config)) return error_result(*e);
+    if (mode == Mode::sweep) {
         if (auto e = parse_sweep(v, c)) return error_result(*e);
     }
-    if (auto e = parse_outputs(v, o, c)) return error_result(*e);
+    if (auto e = parse_outputs(v, c)) return error_result(*e);
     return CliResult{c, {}};
 }
+
+}  // namespace
+
+CliResult parse_cli(const std::vector<std::string>& args) {
+    const programs::Parsed parsed = programs::parse(table(), args);
+    if (!parsed.ok()) return error_result(parsed.error);
+    const programs::Values& v = *parsed.values;
+    if (v.help) {
+        Cli c;
+        c.mode = Mode::help;
+        c.help = table().help();
+        return CliResult{c, {}};
+    }
+    if (v.command == "merge") return parse_merge(v);
+    if (v.given("--print-fsm")) return parse_print_fsm(v);
+    if (v.given("--list-refinements") || v.given("--list-parameters")) return parse_list(v);
+    if (v.given("--format")) return fail("--format", "only with --print-fsm, --list-parameters or --list-refinements");
+    return parse_run(v, v.command == "ablate" ? Mode::ablate : v.command == "sweep" ? Mode::sweep : Mode::run);
+}
+
+CliResult parse_cli(int argc, const char* const* argv) { return parse_cli(programs::arguments(argc, argv)); }
 
 }  // namespace swarmbot::hill_crossing

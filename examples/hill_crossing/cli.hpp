@@ -7,9 +7,9 @@
 #include <cstddef>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
+#include "flag_table.hpp"
 #include "run_config.hpp"
 
 namespace swarmbot::hill_crossing {
@@ -63,13 +63,10 @@ struct CliResult {
 // creating and removing a probe file next to each) but writes nothing else.
 CliResult parse_cli(const std::vector<std::string>& args);
 
-// An argument as errors show it: control bytes (newline, carriage return, ...) as \xNN, so that
-// an error is always one line.
-std::string printable_argument(std::string_view text);
-// printable_argument(text) in single quotes, as errors name files and values.
-std::string in_quotes(std::string_view text);
+// parse_cli of main's argv (argv[0] the program); for main and the fuzz target.
+CliResult parse_cli(int argc, const char* const* argv);
 
-// Number of cores, at least 1 (the default of --jobs).
-std::size_t default_jobs();
+// The flag table (its rows check each value; --help is its help()).
+const programs::Table& cli_table();
 
 }  // namespace swarmbot::hill_crossing

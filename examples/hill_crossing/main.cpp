@@ -37,8 +37,7 @@ int main(int argc, char** argv) {
     // A run stopped by Ctrl-C leaves neither a partial output nor its temporary behind.
     swarmbot::programs::remove_temporaries_on_signals();
     try {
-        const std::vector<std::string> args(argv + 1, argv + argc);
-        const CliResult parsed = parse_cli(args);
+        const CliResult parsed = parse_cli(argc, argv);
         if (!parsed.ok()) {
             std::fprintf(stderr, "hill_crossing: %s\n", parsed.error.message.c_str());
             return exit_bad_input;

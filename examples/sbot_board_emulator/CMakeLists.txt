@@ -6,6 +6,6 @@ endif()
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(sbot_board_emulator main.cpp options.cpp)
-target_link_libraries(sbot_board_emulator PRIVATE swarmbot::experiment swarmbot::hal_socketcan CLI11::CLI11
+target_link_libraries(sbot_board_emulator PRIVATE swarmbot::experiment swarmbot::hal_socketcan
                       nlohmann_json::nlohmann_json swarmbot_programs)
 swarmbot_warnings(sbot_board_emulator)

@@ -27,5 +27,8 @@ expect 2 "--bogus" --can vcan0 --bogus
 expect 2 "stray" --can vcan0 stray
 expect 1 "swbnosuch0" --can swbnosuch0 --time-limit 1
 "$prog" --help | grep -q -- "--lockstep" || { echo "FAIL: --help does not list --lockstep"; fail=1; }
+# Each value's metavar says its type (N, DEG, SECONDS, ...), never CLI11's generic TEXT.
+"$prog" --help | grep -q -- "TEXT" && { echo "FAIL: --help shows a TEXT metavar"; fail=1; }
+"$prog" --help | grep -q -- "--hill-slope DEG" || { echo "FAIL: --help does not show --hill-slope DEG"; fail=1; }
 [ $fail = 0 ] && echo "sbot_board_emulator: every bad argument rejected with one line"
 exit $fail
