@@ -10,5 +10,5 @@ target_include_directories(sbot_monitor_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(sbot_monitor_table PUBLIC swarmbot::core swarmbot::hal_socketcan)
 swarmbot_warnings(sbot_monitor_table)
 add_executable(sbot_monitor main.cpp options.cpp)
-target_link_libraries(sbot_monitor PRIVATE sbot_monitor_table CLI11::CLI11 swarmbot_programs)
+target_link_libraries(sbot_monitor PRIVATE sbot_monitor_table swarmbot_programs)
 swarmbot_warnings(sbot_monitor)
