@@ -15,8 +15,6 @@
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "options.hpp"
 #include "swarmbot/controller.hpp"
 #include "swarmbot/hal/socketcan/control_loop.hpp"

@@ -28,7 +28,12 @@ catch_discover_tests(test_core_arm TEST_PREFIX "arm:" EXTRA_ARGS --warn NoTests)
 # and sized (run_cross_unit.sh prints arm-linux-gnueabi-size of it).
 if(TARGET swarmbot::hal_socketcan)
   find_package(CLI11 CONFIG REQUIRED)
-  add_executable(sbot_firmware_arm "${SWARMBOT_SOURCE_DIR}/examples/sbot_firmware/main.cpp")
+  # Its command line is the programs' flag table (examples/common, not built by the sub-project).
+  set(common "${SWARMBOT_SOURCE_DIR}/examples/common")
+  add_executable(sbot_firmware_arm "${SWARMBOT_SOURCE_DIR}/examples/sbot_firmware/main.cpp"
+    "${SWARMBOT_SOURCE_DIR}/examples/sbot_firmware/options.cpp" "${common}/flag_table.cpp" "${common}/comma_list.cpp"
+    "${common}/output_target.cpp" "${common}/printable.cpp" "${common}/temporary_file.cpp")
+  target_include_directories(sbot_firmware_arm PRIVATE "${common}" "${SWARMBOT_SOURCE_DIR}/experiment/include")
   target_link_libraries(sbot_firmware_arm PRIVATE swarmbot::core swarmbot::hal_socketcan CLI11::CLI11)
   swarmbot_warnings(sbot_firmware_arm)
   # Optimised although the sub-build is not (its tests are about the ABI): the size is a release one.
