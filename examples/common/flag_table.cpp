@@ -10,7 +10,6 @@
 #include <system_error>
 
 #include "comma_list.hpp"
-#include "output_target.hpp"
 #include "printable.hpp"
 #include "swarmbot/experiment/flag_numbers.hpp"
 
@@ -65,11 +64,6 @@ Accepts one_of(std::vector<std::string> names, std::string text) {
                 if (std::find(names.begin(), names.end(), v) == names.end()) return not_valid(v);
                 return std::nullopt;
             }};
-}
-
-Accepts path_to_write() {
-    return {"a writable path of a new or regular file",
-            [](std::string_view v) { return output_target_problem(std::string(v)); }};
 }
 
 Accepts comma_list(std::string text, std::function<bool(std::string_view)> item, bool repeats) {

@@ -37,8 +37,7 @@ Accepts integer_in(std::uint64_t lo, std::uint64_t hi);
 Accepts number_in(double lo, double hi, Interval interval, std::string_view unit = "");
 // One of the names: "one of a, b, c" (or `text` when given).
 Accepts one_of(std::vector<std::string> names, std::string text = "");
-// A path an output can be written to (output_target_problem): "a writable path of a new or regular file".
-Accepts path_to_write();
+// A path an output can be written to: path_to_write() in output_target.hpp.
 // Comma-separated items, each accepted by `item`, none repeated unless `repeats`; `text` says what.
 Accepts comma_list(std::string text, std::function<bool(std::string_view)> item, bool repeats = false);
 // Any value `valid` accepts (a rule the other kinds do not express), described by `text`.

@@ -92,4 +92,9 @@ std::optional<std::string> output_target_problem(const std::string& path) {
     return std::nullopt;
 }
 
+Accepts path_to_write() {
+    return {"a writable path of a new or regular file",
+            [](std::string_view v) { return output_target_problem(std::string(v)); }};
+}
+
 }  // namespace swarmbot::programs

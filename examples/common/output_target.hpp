@@ -12,6 +12,8 @@
 #include <optional>
 #include <string>
 
+#include "flag_table.hpp"
+
 namespace swarmbot::programs {
 
 struct OutputTarget {
@@ -34,5 +36,9 @@ std::size_t max_name_bytes(int dirfd);
 // name's length is checked against the directory's limit and a probe temporary is created (as
 // the output's will be) and removed; nothing else is written.
 std::optional<std::string> output_target_problem(const std::string& path);
+
+// The flag-table row value of an output file: output_target_problem's check, "a writable path of
+// a new or regular file".
+Accepts path_to_write();
 
 }  // namespace swarmbot::programs

@@ -3,9 +3,8 @@
 if(NOT TARGET swarmbot::hal_mock)
   return()
 endif()
-find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_executable(evolve_self_assembly main.cpp)
-target_link_libraries(evolve_self_assembly PRIVATE swarmbot::hal_mock CLI11::CLI11 Threads::Threads swarmbot_programs)
+add_executable(evolve_self_assembly main.cpp cli.cpp)
+target_link_libraries(evolve_self_assembly PRIVATE swarmbot::hal_mock Threads::Threads swarmbot_programs)
 swarmbot_warnings(evolve_self_assembly)

@@ -19,13 +19,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
-
-#include <CLI/CLI.hpp>
 
 #include "atomic_output.hpp"
+#include "cli.hpp"
 #include "evolution.hpp"
-#include "output_target.hpp"
+#include "printable.hpp"
 #include "standard_output.hpp"
 #include "swarmbot/linear_self_assembly_weights.hpp"
 #include "swarmbot/self_assembly_weights.hpp"
@@ -37,7 +35,8 @@ namespace {
 using namespace swarmbot;
 using namespace swarmbot::evolution;
 
-std::string quoted(const std::string& arg) {
+// `arg` as a shell word, for the command line the header records.
+std::string shell_word(const std::string& arg) {
     if (!arg.empty() && arg.find_first_of(" \t\n'\"\\$`*?;&|<>()") == std::string::npos) return arg;
     std::string q = "'";
     for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -66,82 +65,44 @@ int main(int argc, char** argv) {
 
 namespace {
 
-int run(int argc, char** argv) {
-    CLI::App app{"Evolve the self-assembly perceptron's weights in the kinematic mock (CMA-ES), or evaluate weights "
-                 "on held-out approach configurations."};
-    EvolutionOptions o;
-    o.jobs = std::max(1u, std::thread::hardware_concurrency());
-    std::string output, evaluate;
-    std::size_t held_out = 200;
-    // CLI11 would wrap "-1" round to 2^64 - 1: refuse a sign instead.
-    const CLI::Validator unsigned_number(
-        [](std::string& s) { return s.find('-') != std::string::npos ? std::string("must not be negative: " + s) : std::string(); },
-        "UINT");
-    app.add_option("--seed", o.seed, "Seed of the evolution run")->check(unsigned_number)->capture_default_str();
-    app.add_option("--generations", o.generations, "Generations")->check(CLI::Range(1, 100000))->capture_default_str();
-    app.add_option("--population", o.population, "Candidates per generation (CMA-ES lambda)")
-        ->check(CLI::Range(4, 10000))
-        ->capture_default_str();
-    app.add_option("--configurations", o.configurations, "Approach configurations per generation")
-        ->check(CLI::Range(1, 100000))
-        ->capture_default_str();
-    app.add_option("--validation", o.validation, "Validation configurations used to choose the final weights")
-        ->check(CLI::Range(1, 100000))
-        ->capture_default_str();
-    app.add_option("--jobs", o.jobs, "Threads (results do not depend on it)")->check(CLI::Range(1, 256))->capture_default_str();
-    std::string targets = "any";
-    app.add_option("--targets", targets,
-                   "How the red structures invite grips: any (all LEDs red: basic, preemptive) or linear (rear-lit "
-                   "chain ends: connected coordination; writes linear_self_assembly_weights)")
-        ->check(CLI::IsMember({"any", "linear"}))
-        ->capture_default_str();
-    auto* out_opt = app.add_option("--output", output, "Write the evolved weights as a header (format of "
-                                                       "include/swarmbot/self_assembly_weights.hpp)");
-    auto* eval_opt = app.add_option("--evaluate", evaluate, "Evaluate the weights of this header instead of evolving")
-                         ->check(CLI::ExistingFile);
-    auto* held_opt = app.add_option("--held-out", held_out, "Evaluate on this many held-out configurations "
-                                                            "(the compiled-in weights unless --evaluate is given)")
-                         ->check(CLI::Range(1, 1000000))
-                         ->capture_default_str();
-    eval_opt->excludes(out_opt);
-    held_opt->excludes(out_opt);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        return bad_argument(e.what());
-    }
-    o.targets = targets == "linear" ? behaviours::Morphology::linear : behaviours::Morphology::any;
-    const std::string weights_name = targets == "linear" ? "linear_self_assembly_weights" : "self_assembly_weights";
-
-    if (!eval_opt->empty() || !held_opt->empty()) {
-        PerceptronWeights w = o.targets == behaviours::Morphology::linear ? linear_self_assembly_weights : self_assembly_weights;
-        if (!eval_opt->empty()) {
-            std::ifstream in(evaluate);
-            std::stringstream text;
-            text << in.rdbuf();
-            if (!in) return bad_argument("--evaluate: cannot read " + evaluate);
-            const auto parsed = parse_weights_header(text.str(), weights_name);
-            if (!parsed)
-                return bad_argument("--evaluate: no 15 finite weights in 'PerceptronWeights " + weights_name + "{...}' in " + evaluate);
-            w = *parsed;
-        } else if (!self_assembly_weights_evolved) {
-            std::printf("note: the compiled-in weights are the zero placeholder (self_assembly_weights_evolved = false)\n");
+// Evaluation (--evaluate or --held-out): the held-out figures of the weights.
+int evaluate(const EvolveCli& c) {
+    PerceptronWeights w = c.options.targets == behaviours::Morphology::linear ? linear_self_assembly_weights : self_assembly_weights;
+    if (c.evaluate) {
+        std::ifstream in(*c.evaluate);
+        std::stringstream text;
+        text << in.rdbuf();
+        const std::string file = swarmbot::programs::quoted(*c.evaluate);
+        if (!in) return bad_argument(std::string("--evaluate: cannot read ").append(file));
+        const auto parsed = parse_weights_header(text.str(), c.weights_name);
+        if (!parsed) {
+            std::string message = "--evaluate: no 15 finite weights in 'PerceptronWeights ";
+            message.append(c.weights_name).append("{...}' in ").append(file);
+            return bad_argument(message);
         }
-        print_summary("held_out", evaluate_set(w, ConfigSet::held_out, held_out, o.jobs, o.targets));
+        w = *parsed;
+    } else if (!self_assembly_weights_evolved) {
+        std::printf("note: the compiled-in weights are the zero placeholder (self_assembly_weights_evolved = false)\n");
+    }
+    print_summary("held_out", evaluate_set(w, ConfigSet::held_out, c.held_out, c.options.jobs, c.options.targets));
+    return 0;
+}
+
+int run(int argc, char** argv) {
+    const EvolveCliResult parsed = parse_cli(argc, argv);
+    if (!parsed.help.empty()) {
+        std::fputs(parsed.help.c_str(), stdout);
         return 0;
     }
+    if (!parsed.cli) return bad_argument(parsed.error);
+    const EvolveCli& c = *parsed.cli;
+    if (c.evaluating) return evaluate(c);
+    const EvolutionOptions& o = c.options;
+    const std::size_t held_out = c.held_out;
+    const std::string& weights_name = c.weights_name;
 
-    // Fail on an unusable --output now, not after the run (an empty one wrote nothing, silently).
-    if (!out_opt->empty()) {
-        if (auto problem = swarmbot::programs::output_target_problem(output))
-            return bad_argument("--output: " + *problem + "; expected a writable path of a new or regular file");
-    }
     std::string command = "evolve_self_assembly";
-    for (int i = 1; i < argc; ++i) command += " " + quoted(argv[i]);
+    for (int i = 1; i < argc; ++i) command.append(" ").append(shell_word(argv[i]));
     std::printf("# %s\n# seed %llu, %zu generations, population %zu, %zu configurations per generation, %zu jobs\n",
                 command.c_str(), static_cast<unsigned long long>(o.seed), o.generations, o.population, o.configurations,
                 o.jobs);
@@ -155,7 +116,8 @@ int run(int argc, char** argv) {
     std::printf("\n");
     print_summary("held_out", evaluate_set(r.weights, ConfigSet::held_out, held_out, o.jobs, o.targets));
 
-    if (!out_opt->empty()) {
+    if (c.output) {
+        const std::string& output = *c.output;
         WeightsProvenance p;
         p.command = command;
         p.seed = o.seed;

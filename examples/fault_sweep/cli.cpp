@@ -4,6 +4,7 @@
 #include "cli.hpp"
 
 #include "flag_table.hpp"
+#include "output_target.hpp"
 #include "ordered_runs.hpp"
 #include "scenario_rows.hpp"
 

@@ -14,6 +14,7 @@
 
 #include "comma_list.hpp"
 #include "flag_table.hpp"
+#include "output_target.hpp"
 #include "json_io.hpp"
 #include "ordered_runs.hpp"
 #include "printable.hpp"

@@ -7,6 +7,7 @@
 #include "can_rows.hpp"
 #include "comma_list.hpp"
 #include "flag_table.hpp"
+#include "output_target.hpp"
 #include "printable.hpp"
 #include "scenario_rows.hpp"
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flag_table.hpp"
+#include "output_target.hpp"
 #include "printable.hpp"
 
 using namespace swarmbot::programs;

@@ -32,7 +32,7 @@ if(TARGET swarmbot::hal_socketcan)
   set(common "${SWARMBOT_SOURCE_DIR}/examples/common")
   add_executable(sbot_firmware_arm "${SWARMBOT_SOURCE_DIR}/examples/sbot_firmware/main.cpp"
     "${SWARMBOT_SOURCE_DIR}/examples/sbot_firmware/options.cpp" "${common}/flag_table.cpp" "${common}/comma_list.cpp"
-    "${common}/output_target.cpp" "${common}/printable.cpp" "${common}/temporary_file.cpp")
+    "${common}/printable.cpp")
   target_include_directories(sbot_firmware_arm PRIVATE "${common}" "${SWARMBOT_SOURCE_DIR}/experiment/include")
   target_link_libraries(sbot_firmware_arm PRIVATE swarmbot::core swarmbot::hal_socketcan CLI11::CLI11)
   swarmbot_warnings(sbot_firmware_arm)
