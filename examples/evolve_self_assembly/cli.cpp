@@ -62,8 +62,13 @@ EvolveCliResult fail(std::string message) {
 
 }  // namespace
 
+const programs::Table& cli_table() {
+    static const programs::Table t = make_table();
+    return t;
+}
+
 EvolveCliResult parse_cli(int argc, const char* const* argv) {
-    static const programs::Table table = make_table();
+    const programs::Table& table = cli_table();
     const programs::Parsed parsed = programs::parse(table, argc, argv);
     if (!parsed.ok()) return fail(parsed.error);
     const programs::Values& v = *parsed.values;

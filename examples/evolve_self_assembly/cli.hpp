@@ -8,6 +8,7 @@
 #include <string>
 
 #include "evolution.hpp"
+#include "flag_table.hpp"
 
 namespace swarmbot::evolution {
 
@@ -27,5 +28,8 @@ struct EvolveCliResult {
 };
 
 EvolveCliResult parse_cli(int argc, const char* const* argv);
+
+// The flag table (its rows check each value; --help is its help()).
+const programs::Table& cli_table();
 
 }  // namespace swarmbot::evolution

@@ -42,6 +42,17 @@ const char* footer() {
            "soak trial at most) needs --yes, or an answer on the terminal.";
 }
 
+programs::Table make_table();
+
+}  // namespace
+
+const programs::Table& cli_table() {
+    static const programs::Table t = make_table();
+    return t;
+}
+
+namespace {
+
 programs::Table make_table() {
     programs::Table t;
     t.program = "fault_sweep";
@@ -62,10 +73,7 @@ programs::Table make_table() {
     return t;
 }
 
-const programs::Table& table() {
-    static const programs::Table t = make_table();
-    return t;
-}
+const programs::Table& table() { return cli_table(); }
 
 CliResult fail(std::string_view flag, std::string_view problem) { return CliResult{std::nullopt, table().error(flag, problem)}; }
 

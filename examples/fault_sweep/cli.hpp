@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "flag_table.hpp"
 #include "soak.hpp"
 #include "sweep.hpp"
 
@@ -42,5 +43,8 @@ struct CliResult {
 CliResult parse_cli(const std::vector<std::string>& args);
 // parse_cli of main's argv (argv[0] the program); for main and the fuzz target.
 CliResult parse_cli(int argc, const char* const* argv);
+
+// The flag table (its rows check each value; --help is its help()).
+const programs::Table& cli_table();
 
 }  // namespace swarmbot::fault_sweep

@@ -20,6 +20,17 @@ namespace rows = programs::scenario_rows;
 
 bool any_text(std::string_view) { return true; }
 
+programs::Table make_table();
+
+}  // namespace
+
+const programs::Table& options_table() {
+    static const programs::Table t = make_table();
+    return t;
+}
+
+namespace {
+
 programs::Table make_table() {
     programs::Table t;
     t.program = "sbot_board_emulator";
@@ -51,10 +62,7 @@ programs::Table make_table() {
     return t;
 }
 
-const programs::Table& table() {
-    static const programs::Table t = make_table();
-    return t;
-}
+const programs::Table& table() { return options_table(); }
 
 ParseResult fail(std::string message) {
     ParseResult r;
@@ -78,7 +86,7 @@ std::optional<std::string> read_keys(const std::string& list, Options& o) {
 
 }  // namespace
 
-ParseResult parse_options(int argc, char** argv) {
+ParseResult parse_options(int argc, const char* const* argv) {
     const programs::Parsed parsed = programs::parse(table(), argc, argv);
     if (!parsed.ok()) return fail(parsed.error);
     const programs::Values& v = *parsed.values;

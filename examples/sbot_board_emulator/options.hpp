@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "flag_table.hpp"
 #include "swarmbot/experiment/scenario.hpp"
 #include "swarmbot/hal/socketcan/authentication.hpp"
 
@@ -31,6 +32,9 @@ struct ParseResult {
     std::string error;               // otherwise: print it, exit 2
 };
 
-ParseResult parse_options(int argc, char** argv);
+ParseResult parse_options(int argc, const char* const* argv);
+
+// The flag table (its rows check each value; --help is its help()).
+const programs::Table& options_table();
 
 }  // namespace swarmbot::board_emulator

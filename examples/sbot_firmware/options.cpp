@@ -43,8 +43,13 @@ ParseResult fail(std::string message) {
 
 }  // namespace
 
-ParseResult parse_options(int argc, char** argv) {
-    static const programs::Table table = make_table();
+const programs::Table& options_table() {
+    static const programs::Table t = make_table();
+    return t;
+}
+
+ParseResult parse_options(int argc, const char* const* argv) {
+    const programs::Table& table = options_table();
     const programs::Parsed parsed = programs::parse(table, argc, argv);
     if (!parsed.ok()) return fail(parsed.error);
     const programs::Values& v = *parsed.values;

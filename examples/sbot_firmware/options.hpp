@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "flag_table.hpp"
 #include "swarmbot/hal/socketcan/authentication.hpp"
 
 namespace sbot_firmware {
@@ -30,6 +31,9 @@ struct ParseResult {
     std::string error;               // otherwise: print it, exit 2
 };
 
-ParseResult parse_options(int argc, char** argv);
+ParseResult parse_options(int argc, const char* const* argv);
+
+// The flag table (its rows check each value; --help is its help()).
+const swarmbot::programs::Table& options_table();
 
 }  // namespace sbot_firmware

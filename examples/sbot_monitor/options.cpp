@@ -22,8 +22,10 @@ bool duration_accepted(std::string_view s) {
     return x && s.find_first_not_of("0123456789.+") == std::string_view::npos && *x > 0.0 && *x <= 86400.0;
 }
 
-const programs::Table& table() {
-    static const programs::Table table = [] {
+}  // namespace
+
+const swarmbot::programs::Table& options_table() {
+    static const swarmbot::programs::Table table = [] {
         programs::Table t;
         t.program = "sbot_monitor";
         t.summary =
@@ -42,6 +44,10 @@ const programs::Table& table() {
     return table;
 }
 
+namespace {
+
+const programs::Table& table() { return options_table(); }
+
 ParseResult fail(std::string message) {
     ParseResult r;
     r.error = std::move(message);
@@ -50,7 +56,7 @@ ParseResult fail(std::string message) {
 
 }  // namespace
 
-ParseResult parse_options(int argc, char** argv) {
+ParseResult parse_options(int argc, const char* const* argv) {
     const programs::Parsed parsed = programs::parse(table(), argc, argv);
     if (!parsed.ok()) return fail(parsed.error);
     const programs::Values& v = *parsed.values;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "flag_table.hpp"
+
 namespace sbot_monitor {
 
 struct Options {
@@ -20,6 +22,9 @@ struct ParseResult {
     std::string error;               // otherwise: print it, exit 2
 };
 
-ParseResult parse_options(int argc, char** argv);
+ParseResult parse_options(int argc, const char* const* argv);
+
+// The flag table (its rows check each value; --help is its help()).
+const swarmbot::programs::Table& options_table();
 
 }  // namespace sbot_monitor

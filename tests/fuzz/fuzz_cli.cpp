@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
-// libFuzzer target: hill_crossing's command line (parse_cli). Input: the argument words after
-// the program name, separated by NUL bytes (a real argv word cannot hold a NUL; every other
-// byte, newline included, can reach the parser). Invariants, checked with __builtin_trap():
-// parse_cli never throws; an error is one non-empty line that starts by naming what it is
-// about (a flag, merge, the mock's scenario check, or the offending argument); a success
-// satisfies every limit hill_crossing documents (cli.cpp's table, scenario_flags.hpp), and
-// every scenario it would run makes a valid mock world.
+// libFuzzer target: every program's command line (programs::Table and each program's rules).
+// Input: the argument words after the program name, separated by NUL bytes (a real argv word
+// cannot hold a NUL; every other byte, newline included, can reach the parser). A first word
+// "@fault_sweep", "@evolve_self_assembly", "@sbot_firmware", "@sbot_board_emulator" or
+// "@sbot_monitor" sends the rest to that program's parser; any other input is hill_crossing's.
+// Invariants, checked with __builtin_trap(): no parser throws; an error is one non-empty printable
+// line that starts by naming what it is about (a row of the program's table, merge or sweep, the
+// mock's scenario check, or the offending argument); a hill_crossing success satisfies every limit
+// it documents (cli.cpp's table, scenario_rows.hpp), and every scenario it would run makes a valid
+// mock world; another program's success holds the values its rows allow.
 //
 // parse_cli probes output paths by creating and removing a temporary file next to them, so the
 // parser runs in a fresh scratch directory (relative paths land there), which also holds two
@@ -27,6 +30,12 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "evolve_self_assembly/cli.hpp"
+#include "fault_sweep/cli.hpp"
+#include "printable.hpp"
+#include "sbot_board_emulator/options.hpp"
+#include "sbot_firmware/options.hpp"
+#include "sbot_monitor/options.hpp"
 #include "swarmbot/experiment/scenario_flags.hpp"
 #include "swarmbot/parameter_table.hpp"
 
@@ -59,11 +68,81 @@ void check_error(const CliResult& r, const std::vector<std::string>& words) {
     for (const char* f : known_flags) named |= names(f);
     // An unknown option or an unexpected argument: the word itself, quoted or not.
     for (const std::string& w : words) {
-        const std::string shown = printable_argument(w);
+        const std::string shown = programs::printable(w);
         named |= (!shown.empty() && names(shown)) || names("'" + shown + "'");
     }
     check(named);
 }
+
+// An error of a program other than hill_crossing: one printable line whose subject (before the
+// first ": ") is a row of its table, a word given (shown printably, quoted or not) or the mock's
+// scenario check.
+void check_table_error(const std::string& m, const programs::Table& t, const std::vector<std::string>& words) {
+    check(!m.empty());
+    for (const char ch : m) check(static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f);
+    const auto names = [&m](const std::string& subject) { return m.rfind(subject + ": ", 0) == 0; };
+    bool named = names("scenario rejected by the mock");
+    for (const programs::Flag& f : t.flags) named |= names(f.name);
+    for (const std::string& w : words) {
+        const std::string shown = programs::printable(w);
+        named |= (!shown.empty() && names(shown)) || names("'" + shown + "'");
+    }
+    check(named);
+}
+
+// argv for the parsers that take main's (argc, argv).
+struct Argv {
+    std::vector<std::string> words;
+    std::vector<const char*> ptrs;
+    Argv(const char* program, const std::vector<std::string>& args) : words(args) {
+        ptrs.push_back(program);
+        for (const std::string& w : words) ptrs.push_back(w.c_str());
+        ptrs.push_back(nullptr);
+    }
+    int argc() const { return static_cast<int>(ptrs.size()) - 1; }
+};
+
+template <class Result>
+void check_options(const Result& r, const programs::Table& t, const std::vector<std::string>& words) {
+    if (!r.help.empty()) return;
+    if (!r.options) check_table_error(r.error, t, words);
+}
+
+void fuzz_other(const std::string& program, const std::vector<std::string>& args) {
+    const Argv a(program.c_str() + 1, args);
+    if (program == "@fault_sweep") {
+        const fault_sweep::CliResult r = fault_sweep::parse_cli(args);
+        if (!r.ok()) return check_table_error(r.error, fault_sweep::cli_table(), args);
+        const fault_sweep::Cli& c = *r.cli;
+        check(c.jobs >= 1 && c.jobs <= 1024 && c.sweep.robots >= 1 && c.sweep.trials_per_cell >= 1);
+        check(c.mode != fault_sweep::Mode::soak || c.soak.trials >= 1);
+    } else if (program == "@evolve_self_assembly") {
+        const evolution::EvolveCliResult r = evolution::parse_cli(a.argc(), a.ptrs.data());
+        if (!r.help.empty()) return;
+        if (!r.cli) return check_table_error(r.error, evolution::cli_table(), args);
+        const evolution::EvolutionOptions& o = r.cli->options;
+        check(o.population >= 4 && o.generations >= 1 && o.jobs >= 1 && o.jobs <= 256 && r.cli->held_out >= 1);
+        check(!(r.cli->evaluating && r.cli->output));
+    } else if (program == "@sbot_firmware") {
+        const sbot_firmware::ParseResult r = sbot_firmware::parse_options(a.argc(), a.ptrs.data());
+        check_options(r, sbot_firmware::options_table(), args);
+        if (r.options) check(!r.options->can.empty() && r.options->robot <= 999 && r.options->lockstep_timeout_ms >= 1);
+    } else if (program == "@sbot_board_emulator") {
+        const board_emulator::ParseResult r = board_emulator::parse_options(a.argc(), a.ptrs.data());
+        check_options(r, board_emulator::options_table(), args);
+        if (r.options) {
+            check(!r.options->interfaces.empty() && r.options->scenario.robots == r.options->interfaces.size());
+            check(!mock::validate(ex::world_params(r.options->scenario, r.options->seed, {})).has_value());
+        }
+    } else if (program == "@sbot_monitor") {
+        const sbot_monitor::ParseResult r = sbot_monitor::parse_options(a.argc(), a.ptrs.data());
+        check_options(r, sbot_monitor::options_table(), args);
+        if (r.options) check(!r.options->interfaces.empty() && r.options->duration_s >= 0.0 && r.options->duration_s <= 86400.0);
+    }
+}
+
+constexpr const char* other_programs[] = {"@fault_sweep", "@evolve_self_assembly", "@sbot_firmware", "@sbot_board_emulator",
+                                          "@sbot_monitor"};
 
 void check_success(const Cli& c) {
     switch (c.mode) {
@@ -167,6 +246,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (size > 0) words.push_back(word);
     if (::fchdir(scratch_fd) != 0) std::abort();
+    for (const char* program : other_programs) {
+        if (words.empty() || words.front() != program) continue;
+        fuzz_other(program, std::vector<std::string>(words.begin() + 1, words.end()));  // an exception escaping is a finding
+        if (::fchdir(home_fd) != 0) std::abort();
+        return 0;
+    }
     const CliResult r = parse_cli(words);  // an exception escaping here is a finding
     if (verbose) std::fprintf(stderr, "parse_cli: %s\n", r.ok() ? "ok" : r.error.message.c_str());
     if (r.ok()) {

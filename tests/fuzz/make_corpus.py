@@ -3,7 +3,7 @@
 """Writes the seed corpus of a fuzz target into OUT (tests/fuzz/corpus/<target>/):
 
   make_corpus.py can  CAN_TOOL      OUT   frames the codec produced (`can_tool frames`)
-  make_corpus.py cli                OUT   hill_crossing command lines, valid and near-valid
+  make_corpus.py cli                OUT   every program's command lines, valid and near-valid
   make_corpus.py world              OUT   WorldParams (fuzz_world.cpp's encoding), valid and not
   make_corpus.py json HILL_CROSSING OUT   real `hill_crossing --json` output and variants
 """
@@ -57,6 +57,15 @@ def cli_seeds():
         "missing_value": ["--trials", "--seed", "3"],
         "unknown_option": ["--bogus", "1", "extra"],
         "merge_with_run_flag": ["--trials", "2", "merge", "a.json", "--json", "m.json"],
+        # The other programs' parsers, after their "@program" word.
+        "fault_sweep_soak": ["@fault_sweep", "--soak", "5", "--seed", "3", "--json", "fs.json", "--yes"],
+        "fault_sweep_sweep": ["@fault_sweep", "--strategy", "basic", "--trials", "2", "--robots", "4"],
+        "evolve": ["@evolve_self_assembly", "--generations", "2", "--population", "4", "--targets", "linear", "--output", "w.hpp"],
+        "evolve_evaluate": ["@evolve_self_assembly", "--evaluate", "a.json", "--held-out", "3"],
+        "firmware": ["@sbot_firmware", "--can", "vcan0", "--strategy", "basic", "--robot", "2", "--lockstep", "--ticks", "5"],
+        "emulator": ["@sbot_board_emulator", "--can", "vcan0,vcan1", "--hill-slope", "30", "--hill-angle", "60",
+                     "--seed", "4", "--lockstep", "--json", "e.json"],
+        "monitor": ["@sbot_monitor", "--can", "lo", "--duration", "1.5"],
     }
     return {name: b"\0".join(w.encode() for w in words) for name, words in lines.items()}
 
