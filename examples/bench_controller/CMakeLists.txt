@@ -1,13 +1,12 @@
 # SPDX-License-Identifier: MIT
-find_package(CLI11 CONFIG REQUIRED)
-add_executable(bench_controller bench_controller.cpp)
-target_link_libraries(bench_controller PRIVATE swarmbot::core CLI11::CLI11 swarmbot_atomic64)
+add_executable(bench_controller bench_controller.cpp options.cpp)
+target_link_libraries(bench_controller PRIVATE swarmbot::core swarmbot_programs swarmbot_atomic64)
 swarmbot_warnings(bench_controller)
 # The replaced global operator new/delete pair malloc and free on purpose.
 target_compile_options(bench_controller PRIVATE -Wno-mismatched-new-delete)
 # The same with an hsm::TransitionLog attached (the observer's cost; docs/performance.md).
-add_executable(bench_controller_observed bench_controller.cpp)
-target_link_libraries(bench_controller_observed PRIVATE swarmbot::core CLI11::CLI11 swarmbot_atomic64)
+add_executable(bench_controller_observed bench_controller.cpp options.cpp)
+target_link_libraries(bench_controller_observed PRIVATE swarmbot::core swarmbot_programs swarmbot_atomic64)
 target_compile_definitions(bench_controller_observed PRIVATE SWARMBOT_BENCH_OBSERVED)
 swarmbot_warnings(bench_controller_observed)
 target_compile_options(bench_controller_observed PRIVATE -Wno-mismatched-new-delete)

@@ -2,7 +2,7 @@
 // bench_controller: cost of one control tick of Controller<Strategy, HAL> over a synthesized
 // sensor sequence that walks the strategy through its states, and heap allocations per tick
 // (global operator new is replaced in this binary to count them).
-#include <CLI/CLI.hpp>
+#include "options.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -116,27 +116,18 @@ int run(const char* controller_name, unsigned long long ticks, bool require_zero
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"bench_controller: cost and heap allocations of one control tick"};
-    std::string strategy = "basic";
-    std::string controller = "refined";
-    unsigned long long ticks = 1000000;
-    bool require_zero = false;
-    app.add_option("--strategy", strategy, "independent|basic|preemptive|coordination")
-        ->check(CLI::IsMember({"independent", "basic", "preemptive", "coordination"}));
-    app.add_option("--controller", controller, "study|refined: the study's controller or ours (default refined)")
-        ->check(CLI::IsMember({"study", "refined"}));
-    app.add_option("--ticks", ticks, "control ticks to run (1..10^10)")->check(CLI::Range(1ull, 10000000000ull));
-    app.add_flag("--require-zero-allocations", require_zero, "exit 1 if the control loop allocates");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "bench_controller: %s\n", e.what());
+    const bench_controller::ParseResult p = bench_controller::parse_options(argc, argv);
+    if (!p.help.empty()) {
+        std::fputs(p.help.c_str(), stdout);
+        return 0;
+    }
+    if (!p.options) {
+        std::fprintf(stderr, "bench_controller: %s\n", p.error.c_str());
         return 2;
     }
+    const bench_controller::Options& o = *p.options;
     int rc = 2;
-    const Family family = controller == "study" ? Family::study : Family::refined;
-    with_strategy(family, strategy.c_str(), [&]<class S>() { rc = run<S>(controller.c_str(), ticks, require_zero); });
+    const Family family = o.controller == "study" ? Family::study : Family::refined;
+    with_strategy(family, o.strategy.c_str(), [&]<class S>() { rc = run<S>(o.controller.c_str(), o.ticks, o.require_zero); });
     return rc;
 }

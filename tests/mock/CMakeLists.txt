@@ -33,8 +33,8 @@ target_link_libraries(test_mock_headers PRIVATE swarmbot::hal_mock)
 swarmbot_warnings(test_mock_headers)
 
 # bench_mock: built into build/bin/ (top-level CMAKE_RUNTIME_OUTPUT_DIRECTORY), label bench.
-add_executable(bench_mock bench_mock.cpp)
-target_link_libraries(bench_mock PRIVATE swarmbot::hal_mock)
+add_executable(bench_mock bench_mock.cpp bench_mock_options.cpp)
+target_link_libraries(bench_mock PRIVATE swarmbot::hal_mock swarmbot_programs)
 swarmbot_warnings(bench_mock)
 add_test(NAME bench_mock COMMAND bench_mock)
 set_tests_properties(bench_mock PROPERTIES LABELS bench)

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_mock_options.hpp"
 #include "swarmbot/hal/mock/mock.hpp"
 
 namespace {
@@ -32,36 +33,10 @@ namespace {
 using namespace swarmbot;
 using namespace swarmbot::mock;
 
-void usage(std::FILE* f) {
-    std::fprintf(f,
-                 "usage: bench_mock [--robot-steps N] [--seed S] [--sizes a,b,...] [--cpu N] [--print-hash]\n"
-                 "  --robot-steps N  robot-steps measured per swarm size (default 300000)\n"
-                 "  --seed S         world and random-walk seed (default 1)\n"
-                 "  --sizes LIST     comma-separated swarm sizes (default 3,30,300,3000)\n"
-                 "  --cpu N          run pinned to logical CPU N (default: wherever the scheduler puts it)\n"
-                 "  --print-hash     also print each run's trajectory_hash and sensor checksum\n"
-                 "Prints: robots=N robot_steps_per_s=X per size (per second of CPU time, one core).\n"
-                 "Worlds have about 4 robots per m^2; every robot reads all sensors each tick.\n");
-}
-
-bool parse_u64(const char* s, std::uint64_t& out) {
-    if (s == nullptr || *s == '\0' || *s == '-') return false;
-    char* end = nullptr;
-    unsigned long long v = std::strtoull(s, &end, 10);
-    if (*end != '\0') return false;
-    out = v;
-    return true;
-}
-
 double cpu_seconds() {
     timespec t{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-int bad_argument(const char* name, const char* why) {
-    std::fprintf(stderr, "bench_mock: bad argument %s: %s\n", name, why);
-    return 2;
 }
 
 // Returns robot-steps per second, or a negative value if the world could not be made.
@@ -129,57 +104,24 @@ double run(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, bo
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::uint64_t robot_steps = 300000, seed = 1;
-    std::vector<std::size_t> sizes{3, 30, 300, 3000};
-    bool print_hash = false;
-    for (int a = 1; a < argc; ++a) {
-        const std::string arg = argv[a];
-        if (arg == "--help" || arg == "-h") {
-            usage(stdout);
-            return 0;
+    const bench_mock::ParseResult p = bench_mock::parse_options(argc, argv);
+    if (!p.help.empty()) {
+        std::fputs(p.help.c_str(), stdout);
+        return 0;
+    }
+    if (!p.options) {
+        std::fprintf(stderr, "bench_mock: %s\n", p.error.c_str());
+        return 2;
+    }
+    const auto& [robot_steps, seed, sizes, cpu, print_hash] = *p.options;
+    if (cpu) {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(*cpu, &set);
+        if (sched_setaffinity(0, sizeof set, &set) != 0) {
+            std::fprintf(stderr, "bench_mock: --cpu: %d is not a CPU this process may run on (see nproc, taskset -p $$)\n", *cpu);
+            return 2;
         }
-        if (arg == "--print-hash") {
-            print_hash = true;
-            continue;
-        }
-        if (arg == "--cpu") {
-            if (a + 1 >= argc) return bad_argument("--cpu", "missing value");
-            std::uint64_t cpu = 0;
-            if (!parse_u64(argv[++a], cpu) || cpu >= CPU_SETSIZE)
-                return bad_argument("--cpu", "must be an integer in [0, CPU_SETSIZE)");
-            cpu_set_t set;
-            CPU_ZERO(&set);
-            CPU_SET(static_cast<int>(cpu), &set);
-            if (sched_setaffinity(0, sizeof set, &set) != 0)
-                return bad_argument("--cpu", "not a CPU this process may run on (see nproc, taskset -p $$)");
-            continue;
-        }
-        if (arg == "--robot-steps" || arg == "--seed" || arg == "--sizes") {
-            if (a + 1 >= argc) return bad_argument(arg.c_str(), "missing value");
-            const char* v = argv[++a];
-            if (arg == "--robot-steps") {
-                if (!parse_u64(v, robot_steps) || robot_steps == 0 || robot_steps > 1000000000ull)
-                    return bad_argument("--robot-steps", "must be an integer in [1, 1e9]");
-            } else if (arg == "--seed") {
-                if (!parse_u64(v, seed)) return bad_argument("--seed", "must be a non-negative integer");
-            } else {
-                sizes.clear();
-                std::string list = v;
-                std::size_t start = 0;
-                while (start <= list.size()) {
-                    std::size_t comma = list.find(',', start);
-                    std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-                    std::uint64_t n = 0;
-                    if (!parse_u64(item.c_str(), n) || n == 0 || n > 100000)
-                        return bad_argument("--sizes", "must be comma-separated integers in [1, 100000]");
-                    sizes.push_back(static_cast<std::size_t>(n));
-                    if (comma == std::string::npos) break;
-                    start = comma + 1;
-                }
-            }
-            continue;
-        }
-        return bad_argument(arg.c_str(), "unknown option (see --help)");
     }
     for (std::size_t n : sizes) {
         std::uint64_t hash = 0, sensed = 0;

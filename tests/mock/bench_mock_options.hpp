@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// bench_mock's command line, checked before any world is built (programs::Table).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flag_table.hpp"
+
+namespace bench_mock {
+
+struct Options {
+    std::uint64_t robot_steps = 300000, seed = 1;
+    std::vector<std::size_t> sizes{3, 30, 300, 3000};
+    std::optional<int> cpu;  // --cpu: pin to this logical CPU
+    bool print_hash = false;
+};
+
+struct ParseResult {
+    std::optional<Options> options;  // on success
+    std::string help;                // --help: print it, exit 0
+    std::string error;               // otherwise: print it, exit 2
+};
+
+ParseResult parse_options(int argc, const char* const* argv);
+
+// The flag table (its rows check each value; --help is its help()).
+const swarmbot::programs::Table& options_table();
+
+}  // namespace bench_mock
