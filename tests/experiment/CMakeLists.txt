@@ -7,8 +7,8 @@ swarmbot_catch_test(test_experiment_scenario LABEL unit SOURCES test_scenario.cp
 
 # bench_model_parameter: the README's tables of the mock's unmeasured parameters (label bench).
 # It lands in bin/ with the other programs; its CTests run short versions.
-add_executable(bench_model_parameter bench_model_parameter.cpp)
-target_link_libraries(bench_model_parameter PRIVATE swarmbot::experiment)
+add_executable(bench_model_parameter bench_model_parameter.cpp bench_model_parameter_options.cpp)
+target_link_libraries(bench_model_parameter PRIVATE swarmbot::experiment swarmbot_programs)
 swarmbot_warnings(bench_model_parameter)
 add_test(NAME bench.gripper_jaws
          COMMAND bench_model_parameter --parameter gripper_jaw_speed --values 10,0.7 --flat-trials 100 --hill-trials 20 --jobs 2)

@@ -81,15 +81,17 @@ if(TARGET swarmbot_hal_mock)
     set(hc_globs ${mock_globs} "${PROJECT_SOURCE_DIR}/experiment/include/*.hpp" "${hc_dir}/*.hpp" "${common_dir}/*.hpp")
     # Every program's command line (hill_crossing's, and the others' after an "@program" word).
     set(ex_dir "${PROJECT_SOURCE_DIR}/examples")
-    set(cli_includes ${hc_includes} ${ex_dir} ${PROJECT_SOURCE_DIR}/hal/socketcan/include ${ex_dir}/fault_sweep
-      ${ex_dir}/evolve_self_assembly)
+    set(cli_includes ${hc_includes} ${ex_dir} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/hal/socketcan/include)
     swarmbot_fuzz_target(cli SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cli.cpp ${hc_dir}/cli.cpp
       ${ex_dir}/fault_sweep/cli.cpp ${ex_dir}/fault_sweep/cells.cpp ${ex_dir}/evolve_self_assembly/cli.cpp
       ${ex_dir}/sbot_firmware/options.cpp ${ex_dir}/sbot_board_emulator/options.cpp ${ex_dir}/sbot_monitor/options.cpp
+      ${ex_dir}/bench_controller/options.cpp ${PROJECT_SOURCE_DIR}/tests/mock/bench_mock_options.cpp
+      ${PROJECT_SOURCE_DIR}/tests/experiment/bench_model_parameter_options.cpp
       ${common_dir}/comma_list.cpp ${common_dir}/flag_table.cpp ${common_dir}/output_target.cpp ${common_dir}/printable.cpp
       ${common_dir}/temporary_file.cpp
       MAX_LEN 512
-      DICT cli.dict INCLUDES ${cli_includes} DEPENDS_GLOB ${hc_globs} "${ex_dir}/*.hpp" "${ex_dir}/*.cpp")
+      DICT cli.dict INCLUDES ${cli_includes} DEPENDS_GLOB ${hc_globs} "${ex_dir}/*.hpp" "${ex_dir}/*.cpp"
+      "${PROJECT_SOURCE_DIR}/tests/mock/bench_mock_options.*" "${PROJECT_SOURCE_DIR}/tests/experiment/bench_model_parameter_options.*")
     # The merge of hill_crossing --json documents, streamed as merge reads files. Inputs of 8 KB
     # stand for up to 768 KB through fuzz_json's repetition byte (deep nesting, long pieces).
     swarmbot_fuzz_target(json SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_json.cpp ${hc_dir}/json_io.cpp

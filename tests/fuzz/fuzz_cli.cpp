@@ -2,8 +2,9 @@
 // libFuzzer target: every program's command line (programs::Table and each program's rules).
 // Input: the argument words after the program name, separated by NUL bytes (a real argv word
 // cannot hold a NUL; every other byte, newline included, can reach the parser). A first word
-// "@fault_sweep", "@evolve_self_assembly", "@sbot_firmware", "@sbot_board_emulator" or
-// "@sbot_monitor" sends the rest to that program's parser; any other input is hill_crossing's.
+// "@fault_sweep", "@evolve_self_assembly", "@sbot_firmware", "@sbot_board_emulator",
+// "@sbot_monitor", "@bench_controller", "@bench_mock" or "@bench_model_parameter" sends the rest to
+// that program's parser; any other input is hill_crossing's.
 // Invariants, checked with __builtin_trap(): no parser throws; an error is one non-empty printable
 // line that starts by naming what it is about (a row of the program's table, merge or sweep, the
 // mock's scenario check, or the offending argument); a hill_crossing success satisfies every limit
@@ -29,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bench_controller/options.hpp"
 #include "cli.hpp"
 #include "evolve_self_assembly/cli.hpp"
 #include "fault_sweep/cli.hpp"
@@ -36,6 +38,8 @@
 #include "sbot_board_emulator/options.hpp"
 #include "sbot_firmware/options.hpp"
 #include "sbot_monitor/options.hpp"
+#include "tests/experiment/bench_model_parameter_options.hpp"
+#include "tests/mock/bench_mock_options.hpp"
 #include "swarmbot/experiment/scenario_flags.hpp"
 #include "swarmbot/parameter_table.hpp"
 
@@ -138,11 +142,23 @@ void fuzz_other(const std::string& program, const std::vector<std::string>& args
         const sbot_monitor::ParseResult r = sbot_monitor::parse_options(a.argc(), a.ptrs.data());
         check_options(r, sbot_monitor::options_table(), args);
         if (r.options) check(!r.options->interfaces.empty() && r.options->duration_s >= 0.0 && r.options->duration_s <= 86400.0);
+    } else if (program == "@bench_controller") {
+        const bench_controller::ParseResult r = bench_controller::parse_options(a.argc(), a.ptrs.data());
+        check_options(r, bench_controller::options_table(), args);
+        if (r.options) check(r.options->ticks >= 1 && r.options->ticks <= 10000000000ull);
+    } else if (program == "@bench_mock") {
+        const bench_mock::ParseResult r = bench_mock::parse_options(a.argc(), a.ptrs.data());
+        check_options(r, bench_mock::options_table(), args);
+        if (r.options) check(!r.options->sizes.empty() && r.options->robot_steps >= 1);
+    } else if (program == "@bench_model_parameter") {
+        const bench_model_parameter::ParseResult r = bench_model_parameter::parse_options(a.argc(), a.ptrs.data());
+        check_options(r, bench_model_parameter::options_table(), args);
+        if (r.options) check(r.options->parameter != nullptr && !r.options->values.empty() && r.options->jobs >= 1);
     }
 }
 
-constexpr const char* other_programs[] = {"@fault_sweep", "@evolve_self_assembly", "@sbot_firmware", "@sbot_board_emulator",
-                                          "@sbot_monitor"};
+constexpr const char* other_programs[] = {"@fault_sweep",  "@evolve_self_assembly", "@sbot_firmware",        "@sbot_board_emulator",
+                                          "@sbot_monitor", "@bench_controller",     "@bench_model_parameter", "@bench_mock"};
 
 void check_success(const Cli& c) {
     switch (c.mode) {

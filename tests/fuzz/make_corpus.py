@@ -66,6 +66,11 @@ def cli_seeds():
         "emulator": ["@sbot_board_emulator", "--can", "vcan0,vcan1", "--hill-slope", "30", "--hill-angle", "60",
                      "--seed", "4", "--lockstep", "--json", "e.json"],
         "monitor": ["@sbot_monitor", "--can", "lo", "--duration", "1.5"],
+        "bench_controller": ["@bench_controller", "--strategy", "coordination", "--controller", "study", "--ticks", "9",
+                             "--require-zero-allocations"],
+        "bench_mock": ["@bench_mock", "--sizes", "3,30", "--robot-steps", "100", "--cpu", "0", "--print-hash"],
+        "bench_model_parameter": ["@bench_model_parameter", "--parameter", "gripper_jaw_speed", "--values", "10,0.7",
+                                  "--jobs", "2"],
     }
     return {name: b"\0".join(w.encode() for w in words) for name, words in lines.items()}
 
