@@ -117,14 +117,7 @@ int run(const char* controller_name, unsigned long long ticks, bool require_zero
 
 int main(int argc, char** argv) {
     const bench_controller::ParseResult p = bench_controller::parse_options(argc, argv);
-    if (!p.help.empty()) {
-        std::fputs(p.help.c_str(), stdout);
-        return 0;
-    }
-    if (!p.options) {
-        std::fprintf(stderr, "bench_controller: %s\n", p.error.c_str());
-        return 2;
-    }
+    if (const auto status = swarmbot::programs::exit_before_work("bench_controller", p)) return *status;
     const bench_controller::Options& o = *p.options;
     int rc = 2;
     const Family family = o.controller == "study" ? Family::study : Family::refined;

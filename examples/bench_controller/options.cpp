@@ -24,24 +24,13 @@ const programs::Table& options_table() {
 }
 
 ParseResult parse_options(int argc, const char* const* argv) {
-    const programs::Parsed parsed = programs::parse(options_table(), argc, argv);
-    ParseResult r;
-    if (!parsed.ok()) {
-        r.error = parsed.error;
-        return r;
-    }
-    const programs::Values& v = *parsed.values;
-    if (v.help) {
-        r.help = options_table().help();
-        return r;
-    }
-    Options o;
-    if (v.given("--strategy")) o.strategy = v.text("--strategy");
-    if (v.given("--controller")) o.controller = v.text("--controller");
-    o.ticks = v.integer("--ticks", o.ticks);
-    o.require_zero = v.given("--require-zero-allocations");
-    r.options = o;
-    return r;
+    return programs::parse_into<Options>(options_table(), argc, argv, [](const programs::Values& v, Options& o) -> std::optional<std::string> {
+        if (v.given("--strategy")) o.strategy = v.text("--strategy");
+        if (v.given("--controller")) o.controller = v.text("--controller");
+        o.ticks = v.integer("--ticks", o.ticks);
+        o.require_zero = v.given("--require-zero-allocations");
+        return std::nullopt;
+    });
 }
 
 }  // namespace bench_controller

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # swarmbot_programs: the scaffolding every program here shares (not the experiment's logic):
 # output files written atomically, checked before any work; standard output checked at exit;
-# names shown safely in one-line errors; the budget a run needs --yes beyond; parallel runs
+# names shown safely in one-line errors; the progress bar; the budget a run needs --yes beyond; parallel runs
 # whose results are consumed in order (ordered_runs.hpp); the flag table every program's command
 # line is (flag_table.hpp).
 add_library(swarmbot_programs STATIC
@@ -10,6 +10,7 @@ add_library(swarmbot_programs STATIC
   flag_table.cpp
   output_target.cpp
   printable.cpp
+  progress.cpp
   run_budget.cpp
   standard_output.cpp
   temporary_file.cpp)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <system_error>
 
 #include "comma_list.hpp"
@@ -302,5 +303,17 @@ Parsed parse(const Table& t, const std::vector<std::string>& args) {
 }
 
 Parsed parse(const Table& t, int argc, const char* const* argv) { return parse(t, arguments(argc, argv)); }
+
+std::optional<int> exit_before_work(const char* program, const std::string& help, const std::string& error, bool have_options) {
+    if (!help.empty()) {
+        std::fputs(help.c_str(), stdout);
+        return 0;
+    }
+    if (!have_options) {
+        std::fprintf(stderr, "%s: %s\n", program, error.c_str());
+        return 2;
+    }
+    return std::nullopt;
+}
 
 }  // namespace swarmbot::programs

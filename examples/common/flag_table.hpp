@@ -118,4 +118,42 @@ Parsed parse(const Table& table, int argc, const char* const* argv);  // argv[0]
 // The arguments after argv[0] as strings.
 std::vector<std::string> arguments(int argc, const char* const* argv);
 
+// A program's command line read into its Options: the options, or the help to print (exit 0),
+// or the one-line error (exit 2).
+template <class Options>
+struct ParseResult {
+    std::optional<Options> options;
+    std::string help;
+    std::string error;
+};
+
+// parse(), then --help, then `read(values, options)`: the program's rules between flags, which
+// return nullopt or the one-line error.
+template <class Options, class Read>
+ParseResult<Options> parse_into(const Table& table, int argc, const char* const* argv, Read read) {
+    ParseResult<Options> r;
+    Parsed parsed = parse(table, argc, argv);
+    if (!parsed.ok()) {
+        r.error = std::move(parsed.error);
+    } else if (parsed.values->help) {
+        r.help = table.help();
+    } else {
+        Options o;
+        if (std::optional<std::string> e = read(*parsed.values, o)) {
+            r.error = std::move(*e);
+        } else {
+            r.options = std::move(o);
+        }
+    }
+    return r;
+}
+
+// main's first step: prints the help (returns 0) or "<program>: <error>" (returns 2) when there
+// are no options, else nullopt.
+std::optional<int> exit_before_work(const char* program, const std::string& help, const std::string& error, bool have_options);
+template <class Options>
+std::optional<int> exit_before_work(const char* program, const ParseResult<Options>& r) {
+    return exit_before_work(program, r.help, r.error, r.options.has_value());
+}
+
 }  // namespace swarmbot::programs

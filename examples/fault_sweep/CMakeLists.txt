@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: MIT
 # fault_sweep: hill crossing under injected faults (sweep) and random scenarios (soak), with
 # invariants checked in every trial. Its pieces are a static library so that tests can call the
-# invariant checker and the cell and soak definitions directly. It reuses hill_crossing's
-# progress bar, JSON writer and summary tally, and the programs' atomic output (examples/common).
-if(NOT TARGET hill_crossing_lib)
+# invariant checker and the cell and soak definitions directly. It reuses hill_crossing's JSON
+# writer and summary tally (hill_crossing_records, not the whole program) and the programs' flag
+# table, progress bar and atomic output (examples/common).
+if(NOT TARGET hill_crossing_records)
   return()
 endif()
 
@@ -17,7 +18,7 @@ add_library(fault_sweep_lib STATIC
   sweep.cpp
   sweep_report.cpp)
 target_include_directories(fault_sweep_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fault_sweep_lib PUBLIC hill_crossing_lib)
+target_link_libraries(fault_sweep_lib PUBLIC hill_crossing_records)
 swarmbot_warnings(fault_sweep_lib)
 
 add_executable(fault_sweep main.cpp)

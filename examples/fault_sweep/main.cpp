@@ -101,7 +101,7 @@ int sweep(const Cli& cli) {
 
     SweepTally tally(cli.sweep, cells);
     bool written = true;
-    swarmbot::hill_crossing::ProgressBar bar(swarmbot::hill_crossing::ProgressBar::stderr_is_terminal());
+    swarmbot::programs::ProgressBar bar(swarmbot::programs::ProgressBar::stderr_is_terminal());
     run_checked_in_order(
         count, [&](std::size_t i) { return sweep_trial(cli.sweep, scenarios, i); }, cli.jobs, RefusedWorlds::violation,
         [&](std::size_t i, CheckedTrial&& t) {
@@ -128,7 +128,7 @@ int soak(const Cli& cli) {
     SoakTally tally;
     bool written = true;
     const auto start = std::chrono::steady_clock::now();
-    swarmbot::hill_crossing::ProgressBar bar(swarmbot::hill_crossing::ProgressBar::stderr_is_terminal());
+    swarmbot::programs::ProgressBar bar(swarmbot::programs::ProgressBar::stderr_is_terminal());
     run_checked_in_order(
         cli.soak.trials, [&](std::size_t k) { return soak_trial(cli.soak.seed, k); }, cli.jobs, RefusedWorlds::counted,
         [&](std::size_t k, CheckedTrial&& t) {

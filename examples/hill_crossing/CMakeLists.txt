@@ -1,8 +1,14 @@
 # SPDX-License-Identifier: MIT
-# hill_crossing: the main program. Its pieces (command line, JSON/CSV/SVG/HTML outputs,
-# progress bar) are a static library so that tests can call them without running trials.
+# hill_crossing: the main program. Its pieces (command line, JSON/CSV/SVG/HTML outputs) are a static library so that tests can call them without running trials.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+
+# hill_crossing_records: the run's configuration, its JSON writing and reading, and the summary
+# tally; what fault_sweep shares with hill_crossing (it links this, not the whole program).
+add_library(hill_crossing_records STATIC json_io.cpp run_config.cpp summary_tally.cpp)
+target_include_directories(hill_crossing_records PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hill_crossing_records PUBLIC swarmbot::experiment swarmbot_programs nlohmann_json::nlohmann_json)
+swarmbot_warnings(hill_crossing_records)
 
 add_library(hill_crossing_lib STATIC
   ablate.cpp
@@ -10,17 +16,13 @@ add_library(hill_crossing_lib STATIC
   commands.cpp
   csv.cpp
   fsm_print.cpp
-  json_io.cpp
   json_scanner.cpp
   lists.cpp
   merge.cpp
   output_files.cpp
-  progress.cpp
   replay_html.cpp
   replay_template.cpp
-  run_config.cpp
   summary_table.cpp
-  summary_tally.cpp
   svg_report.cpp
   svg_text.cpp
   sweep.cpp
@@ -28,7 +30,7 @@ add_library(hill_crossing_lib STATIC
   trial_checks.cpp
   trial_list.cpp)
 target_include_directories(hill_crossing_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hill_crossing_lib PUBLIC swarmbot::experiment swarmbot_programs CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hill_crossing_lib PUBLIC hill_crossing_records swarmbot::experiment swarmbot_programs nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 target_link_libraries(hill_crossing_lib PUBLIC Threads::Threads)
 swarmbot_warnings(hill_crossing_lib)

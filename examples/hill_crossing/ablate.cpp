@@ -112,7 +112,7 @@ std::vector<AblationRow> run_ablation(const Cli& cli) {
             plans.push_back(p);
         }
     }
-    ProgressBar bar(ProgressBar::stderr_is_terminal());
+    programs::ProgressBar bar(programs::ProgressBar::stderr_is_terminal());
     const std::vector<ex::TrialRecord> records = ex::run_trials_with(
         specs, cli.jobs, [&](const ex::TrialSpec& spec, std::size_t) { return ex::run_trial(spec, nullptr, cfg.settings); },
         [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });

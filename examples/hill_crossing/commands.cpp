@@ -121,7 +121,7 @@ int run_command(const Cli& cli) {
     }
     if (st.csv_out) st.csv_out.file->write(csv_header());
 
-    ProgressBar bar(ProgressBar::stderr_is_terminal());
+    programs::ProgressBar bar(programs::ProgressBar::stderr_is_terminal());
     programs::run_in_order<ex::TrialRecord>(
         list.size(), cli.jobs, [&list, &cfg](std::size_t j) { return ex::run_trial(list.spec(j), nullptr, cfg.settings); },
         [&](std::size_t j, ex::TrialRecord&& r) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "lists.hpp"
+#include "printable.hpp"
 
 #include <cstdio>
 
@@ -10,11 +11,7 @@ namespace swarmbot::hill_crossing {
 
 namespace {
 
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return buf;
-}
+std::string number(double v) { return programs::formatted("%.6g", v); }
 
 template <class Config, std::size_t N>
 std::vector<TableRow> parameter_rows(const ParameterRow<Config> (&table)[N], const Config& defaults, bool with_origin) {

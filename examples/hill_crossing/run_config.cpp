@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "run_config.hpp"
+#include "printable.hpp"
 
 #include <cstdio>
 
 namespace swarmbot::hill_crossing {
 
 namespace {
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
+std::string number(double v) { return programs::formatted("%g", v); }
 }  // namespace
 
 std::string scenario_label(const ex::Scenario& sc) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "summary_table.hpp"
+#include "printable.hpp"
 
 #include <cstdio>
 
@@ -9,11 +10,7 @@ namespace swarmbot::hill_crossing {
 
 namespace {
 
-std::string percent(double rate) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%.0f%%", 100.0 * rate);
-    return buf;
-}
+std::string percent(double rate) { return programs::formatted("%.0f%%", 100.0 * rate); }
 
 // The success rate's 95% Wilson interval, in percent to 0.1.
 std::string interval(const ex::CellSummary& c) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "sweep.hpp"
+#include "printable.hpp"
 
 #include <cstdio>
 
@@ -15,11 +16,7 @@ namespace swarmbot::hill_crossing {
 
 namespace {
 
-std::string percent(double rate) {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * rate);
-    return buf;
-}
+std::string percent(double rate) { return programs::formatted("%.1f%%", 100.0 * rate); }
 
 std::string seconds(const std::optional<double>& v) {
     if (!v) return "-";
@@ -44,7 +41,7 @@ int sweep_command(const Cli& cli) {
     for (const std::string& value : cli.sweep_values) {
         RunConfig cfg = cli.config;
         ex::set_parameter(cfg.settings, ref, value);  // checked by parse_cli
-        ProgressBar bar(ProgressBar::stderr_is_terminal());
+        programs::ProgressBar bar(programs::ProgressBar::stderr_is_terminal());
         const std::vector<ex::TrialRecord> records = ex::run_trials_with(
             cfg.all_trials(), cli.jobs,
             [&](const ex::TrialSpec& spec, std::size_t) { return ex::run_trial(spec, nullptr, cfg.settings); },

@@ -265,14 +265,7 @@ int run(const board_emulator::Options& o) {
 
 int main(int argc, char** argv) {
     const board_emulator::ParseResult p = board_emulator::parse_options(argc, argv);
-    if (!p.help.empty()) {
-        std::fputs(p.help.c_str(), stdout);
-        return 0;
-    }
-    if (!p.options) {
-        std::fprintf(stderr, "sbot_board_emulator: %s\n", p.error.c_str());
-        return 2;
-    }
+    if (const auto status = swarmbot::programs::exit_before_work("sbot_board_emulator", p)) return *status;
     swarmbot::socketcan::on_stop_signals(on_signal);
     return run(*p.options);
 }

@@ -64,12 +64,6 @@ programs::Table make_table() {
 
 const programs::Table& table() { return options_table(); }
 
-ParseResult fail(std::string message) {
-    ParseResult r;
-    r.error = std::move(message);
-    return r;
-}
-
 // --key-files: one readable key per interface.
 std::optional<std::string> read_keys(const std::string& list, Options& o) {
     const std::vector<std::string> files = programs::comma_items(list);
@@ -84,38 +78,31 @@ std::optional<std::string> read_keys(const std::string& list, Options& o) {
     return std::nullopt;
 }
 
-}  // namespace
-
-ParseResult parse_options(int argc, const char* const* argv) {
-    const programs::Parsed parsed = programs::parse(table(), argc, argv);
-    if (!parsed.ok()) return fail(parsed.error);
-    const programs::Values& v = *parsed.values;
-    if (v.help) {
-        ParseResult r;
-        r.help = table().help();
-        return r;
-    }
-    Options o;
+// The rules between the flags: one interface per robot, the key files, a valid world.
+std::optional<std::string> read_options(const programs::Values& v, Options& o) {
     o.lockstep = v.given("--lockstep");
     o.allow_invalid = v.given("--allow-invalid");
     o.interfaces = programs::comma_items(v.text("--can"));
-    if (o.interfaces.size() > ex::max_robots) return fail("--can: more interfaces than the experiment's 1000 robots");
+    if (o.interfaces.size() > ex::max_robots) return "--can: more interfaces than the experiment's 1000 robots";
     o.scenario.robots = o.interfaces.size();
     programs::apply_scenario_rows(v, o.scenario);
     if (o.scenario.robots != o.interfaces.size())
-        return fail(table().error("--robots", v.text("--robots") + " robots but --can names " + std::to_string(o.interfaces.size()) +
-                                                  " interfaces (one CAN interface per robot)"));
+        return table().error("--robots", v.text("--robots") + " robots but --can names " + std::to_string(o.interfaces.size()) +
+                                             " interfaces (one CAN interface per robot)");
     o.seed = v.integer("--seed", o.seed);
     if (v.given("--strategy")) o.strategy = ex::parse_strategy(v.text("--strategy"));
     o.lockstep_timeout_ms = static_cast<int>(v.integer("--lockstep-timeout-ms", static_cast<std::uint64_t>(o.lockstep_timeout_ms)));
     if (v.given("--json")) o.json = v.text("--json");
     if (v.given("--key-files")) {
-        if (auto e = read_keys(v.text("--key-files"), o)) return fail(*e);
+        if (auto e = read_keys(v.text("--key-files"), o)) return e;
     }
-    if (auto e = ex::check_scenario_world(o.scenario, o.seed)) return fail(*e);
-    ParseResult r;
-    r.options = std::move(o);
-    return r;
+    return ex::check_scenario_world(o.scenario, o.seed);
+}
+
+}  // namespace
+
+ParseResult parse_options(int argc, const char* const* argv) {
+    return programs::parse_into<Options>(options_table(), argc, argv, read_options);
 }
 
 }  // namespace swarmbot::board_emulator

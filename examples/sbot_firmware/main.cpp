@@ -166,14 +166,7 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
     const sbot_firmware::ParseResult p = sbot_firmware::parse_options(argc, argv);
-    if (!p.help.empty()) {
-        std::fputs(p.help.c_str(), stdout);
-        return 0;
-    }
-    if (!p.options) {
-        std::fprintf(stderr, "sbot_firmware: %s\n", p.error.c_str());
-        return 2;
-    }
+    if (const auto status = swarmbot::programs::exit_before_work("sbot_firmware", p)) return *status;
     swarmbot::socketcan::on_stop_signals(on_signal);
 
     using namespace swarmbot::strategies;

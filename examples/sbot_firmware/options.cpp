@@ -35,12 +35,6 @@ programs::Table make_table() {
     return t;
 }
 
-ParseResult fail(std::string message) {
-    ParseResult r;
-    r.error = std::move(message);
-    return r;
-}
-
 }  // namespace
 
 const programs::Table& options_table() {
@@ -49,32 +43,22 @@ const programs::Table& options_table() {
 }
 
 ParseResult parse_options(int argc, const char* const* argv) {
-    const programs::Table& table = options_table();
-    const programs::Parsed parsed = programs::parse(table, argc, argv);
-    if (!parsed.ok()) return fail(parsed.error);
-    const programs::Values& v = *parsed.values;
-    ParseResult r;
-    if (v.help) {
-        r.help = table.help();
-        return r;
-    }
-    Options o;
-    o.can = v.text("--can");
-    o.strategy = v.text("--strategy");
-    o.seed = v.integer("--seed", o.seed);
-    o.robot = v.integer("--robot", o.robot);
-    o.lockstep = v.given("--lockstep");
-    o.ticks = v.integer("--ticks", o.ticks);
-    o.lockstep_timeout_ms = static_cast<int>(v.integer("--lockstep-timeout-ms", static_cast<std::uint64_t>(o.lockstep_timeout_ms)));
-    if (v.given("--key-file")) {
-        const std::string& file = v.text("--key-file");
-        swarmbot::socketcan::MacKey k;
-        if (const char* why = swarmbot::socketcan::read_key_file(file.c_str(), k))
-            return fail("--key-file: " + programs::quoted(file) + " " + why);
-        o.key = k;
-    }
-    r.options = std::move(o);
-    return r;
+    return programs::parse_into<Options>(options_table(), argc, argv, [](const programs::Values& v, Options& o) -> std::optional<std::string> {
+        o.can = v.text("--can");
+        o.strategy = v.text("--strategy");
+        o.seed = v.integer("--seed", o.seed);
+        o.robot = v.integer("--robot", o.robot);
+        o.lockstep = v.given("--lockstep");
+        o.ticks = v.integer("--ticks", o.ticks);
+        o.lockstep_timeout_ms = static_cast<int>(v.integer("--lockstep-timeout-ms", static_cast<std::uint64_t>(o.lockstep_timeout_ms)));
+        if (v.given("--key-file")) {
+            const std::string& file = v.text("--key-file");
+            swarmbot::socketcan::MacKey k;
+            if (const char* why = swarmbot::socketcan::read_key_file(file.c_str(), k)) return "--key-file: " + programs::quoted(file) + " " + why;
+            o.key = k;
+        }
+        return std::nullopt;
+    });
 }
 
 }  // namespace sbot_firmware

@@ -44,35 +44,16 @@ const swarmbot::programs::Table& options_table() {
     return table;
 }
 
-namespace {
-
-const programs::Table& table() { return options_table(); }
-
-ParseResult fail(std::string message) {
-    ParseResult r;
-    r.error = std::move(message);
-    return r;
-}
-
-}  // namespace
 
 ParseResult parse_options(int argc, const char* const* argv) {
-    const programs::Parsed parsed = programs::parse(table(), argc, argv);
-    if (!parsed.ok()) return fail(parsed.error);
-    const programs::Values& v = *parsed.values;
-    ParseResult r;
-    if (v.help) {
-        r.help = table().help();
-        return r;
-    }
-    Options o;
-    for (const std::string& name : programs::comma_items(v.text("--can"))) {
-        if (::if_nametoindex(name.c_str()) == 0) return fail("--can: interface " + programs::quoted(name) + " does not exist");
-        o.interfaces.push_back(name);
-    }
-    o.duration_s = v.number("--duration", 0.0);
-    r.options = std::move(o);
-    return r;
+    return programs::parse_into<Options>(options_table(), argc, argv, [](const programs::Values& v, Options& o) -> std::optional<std::string> {
+        for (const std::string& name : programs::comma_items(v.text("--can"))) {
+            if (::if_nametoindex(name.c_str()) == 0) return "--can: interface " + programs::quoted(name) + " does not exist";
+            o.interfaces.push_back(name);
+        }
+        o.duration_s = v.number("--duration", 0.0);
+        return std::nullopt;
+    });
 }
 
 }  // namespace sbot_monitor

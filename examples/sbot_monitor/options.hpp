@@ -16,11 +16,7 @@ struct Options {
     double duration_s = 0.0;              // 0: until SIGINT/SIGTERM
 };
 
-struct ParseResult {
-    std::optional<Options> options;  // on success
-    std::string help;                // --help: print it, exit 0
-    std::string error;               // otherwise: print it, exit 2
-};
+using ParseResult = swarmbot::programs::ParseResult<Options>;  // options, or help (exit 0), or error (exit 2)
 
 ParseResult parse_options(int argc, const char* const* argv);
 

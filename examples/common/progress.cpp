@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-namespace swarmbot::hill_crossing {
+namespace swarmbot::programs {
 
 ProgressBar::ProgressBar(bool enabled)
     : enabled_(enabled), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
@@ -47,4 +47,4 @@ void ProgressBar::finish() {
     drawn_ = false;
 }
 
-}  // namespace swarmbot::hill_crossing
+}  // namespace swarmbot::programs

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <mutex>
 
-namespace swarmbot::hill_crossing {
+namespace swarmbot::programs {
 
 class ProgressBar {
 public:
@@ -28,4 +28,4 @@ private:
     std::chrono::steady_clock::time_point start_, last_draw_;
 };
 
-}  // namespace swarmbot::hill_crossing
+}  // namespace swarmbot::programs
