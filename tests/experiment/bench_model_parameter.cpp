@@ -50,14 +50,7 @@ ex::CellSummary run_cell(const Cell& cell, const Parameter& p, double value, std
 
 int main(int argc, char** argv) {
     const bench_model_parameter::ParseResult p = bench_model_parameter::parse_options(argc, argv);
-    if (!p.help.empty()) {
-        std::fputs(p.help.c_str(), stdout);
-        return 0;
-    }
-    if (!p.options) {
-        std::fprintf(stderr, "bench_model_parameter: %s\n", p.error.c_str());
-        return 2;
-    }
+    if (const auto status = swarmbot::programs::exit_before_work("bench_model_parameter", p)) return *status;
     const auto& [parameter, values, flat_trials, hill_trials, seed, jobs] = *p.options;
 
     const ex::Scenario flat{0.0, 0.0, 3, ex::default_time_limit_s, 0.0};

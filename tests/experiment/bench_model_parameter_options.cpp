@@ -22,12 +22,6 @@ constexpr Parameter parameters[] = {
 
 bool finite(std::string_view s) { return programs::finite_number(s).has_value(); }
 
-ParseResult fail(std::string message) {
-    ParseResult r;
-    r.error = std::move(message);
-    return r;
-}
-
 }  // namespace
 
 const programs::Table& options_table() {
@@ -57,32 +51,23 @@ const programs::Table& options_table() {
 }
 
 ParseResult parse_options(int argc, const char* const* argv) {
-    const programs::Parsed parsed = programs::parse(options_table(), argc, argv);
-    if (!parsed.ok()) return fail(parsed.error);
-    const programs::Values& v = *parsed.values;
-    if (v.help) {
-        ParseResult r;
-        r.help = options_table().help();
-        return r;
-    }
-    Options o;
-    for (const Parameter& p : parameters)
-        if (v.text("--parameter") == p.name) o.parameter = &p;
-    const std::string list = v.given("--values") ? v.text("--values") : o.parameter->default_values;
-    for (const std::string& item : programs::comma_items(list)) {
-        mock::WorldParams w;
-        w.sbot.*(o.parameter->field) = *programs::finite_number(item);
-        if (const auto error = mock::validate(w))
-            return fail("--values: " + programs::quoted(item) + " is not valid: " + error->parameter + " " + error->reason);
-        o.values.push_back(w.sbot.*(o.parameter->field));
-    }
-    o.flat_trials = static_cast<std::size_t>(v.integer("--flat-trials", o.flat_trials));
-    o.hill_trials = static_cast<std::size_t>(v.integer("--hill-trials", o.hill_trials));
-    o.seed = v.integer("--seed", o.seed);
-    o.jobs = static_cast<std::size_t>(v.integer("--jobs", programs::default_jobs()));
-    ParseResult r;
-    r.options = std::move(o);
-    return r;
+    return programs::parse_into<Options>(options_table(), argc, argv, [](const programs::Values& v, Options& o) -> std::optional<std::string> {
+        for (const Parameter& p : parameters)
+            if (v.text("--parameter") == p.name) o.parameter = &p;
+        const std::string list = v.given("--values") ? v.text("--values") : o.parameter->default_values;
+        for (const std::string& item : programs::comma_items(list)) {
+            mock::WorldParams w;
+            w.sbot.*(o.parameter->field) = *programs::finite_number(item);
+            if (const auto error = mock::validate(w))
+                return "--values: " + programs::quoted(item) + " is not valid: " + error->parameter + " " + error->reason;
+            o.values.push_back(w.sbot.*(o.parameter->field));
+        }
+        o.flat_trials = static_cast<std::size_t>(v.integer("--flat-trials", o.flat_trials));
+        o.hill_trials = static_cast<std::size_t>(v.integer("--hill-trials", o.hill_trials));
+        o.seed = v.integer("--seed", o.seed);
+        o.jobs = static_cast<std::size_t>(v.integer("--jobs", programs::default_jobs()));
+        return std::nullopt;
+    });
 }
 
 }  // namespace bench_model_parameter

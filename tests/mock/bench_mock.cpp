@@ -105,14 +105,7 @@ double run(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, bo
 
 int main(int argc, char** argv) {
     const bench_mock::ParseResult p = bench_mock::parse_options(argc, argv);
-    if (!p.help.empty()) {
-        std::fputs(p.help.c_str(), stdout);
-        return 0;
-    }
-    if (!p.options) {
-        std::fprintf(stderr, "bench_mock: %s\n", p.error.c_str());
-        return 2;
-    }
+    if (const auto status = swarmbot::programs::exit_before_work("bench_mock", p)) return *status;
     const auto& [robot_steps, seed, sizes, cpu, print_hash] = *p.options;
     if (cpu) {
         cpu_set_t set;

@@ -32,29 +32,18 @@ const programs::Table& options_table() {
 }
 
 ParseResult parse_options(int argc, const char* const* argv) {
-    const programs::Parsed parsed = programs::parse(options_table(), argc, argv);
-    ParseResult r;
-    if (!parsed.ok()) {
-        r.error = parsed.error;
-        return r;
-    }
-    const programs::Values& v = *parsed.values;
-    if (v.help) {
-        r.help = options_table().help();
-        return r;
-    }
-    Options o;
-    o.robot_steps = v.integer("--robot-steps", o.robot_steps);
-    o.seed = v.integer("--seed", o.seed);
-    if (v.given("--sizes")) {
-        o.sizes.clear();
-        for (const std::string& n : programs::comma_items(v.text("--sizes")))
-            o.sizes.push_back(static_cast<std::size_t>(programs::whole_integer(n, 100000).value_or(1)));
-    }
-    if (v.given("--cpu")) o.cpu = static_cast<int>(v.integer("--cpu", 0));
-    o.print_hash = v.given("--print-hash");
-    r.options = o;
-    return r;
+    return programs::parse_into<Options>(options_table(), argc, argv, [](const programs::Values& v, Options& o) -> std::optional<std::string> {
+        o.robot_steps = v.integer("--robot-steps", o.robot_steps);
+        o.seed = v.integer("--seed", o.seed);
+        if (v.given("--sizes")) {
+            o.sizes.clear();
+            for (const std::string& n : programs::comma_items(v.text("--sizes")))
+                o.sizes.push_back(static_cast<std::size_t>(programs::whole_integer(n, 100000).value_or(1)));
+        }
+        if (v.given("--cpu")) o.cpu = static_cast<int>(v.integer("--cpu", 0));
+        o.print_hash = v.given("--print-hash");
+        return std::nullopt;
+    });
 }
 
 }  // namespace bench_mock

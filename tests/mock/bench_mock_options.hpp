@@ -19,11 +19,7 @@ struct Options {
     bool print_hash = false;
 };
 
-struct ParseResult {
-    std::optional<Options> options;  // on success
-    std::string help;                // --help: print it, exit 0
-    std::string error;               // otherwise: print it, exit 2
-};
+using ParseResult = swarmbot::programs::ParseResult<Options>;  // options, or help (exit 0), or error (exit 2)
 
 ParseResult parse_options(int argc, const char* const* argv);
 
