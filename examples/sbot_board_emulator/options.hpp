@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "flag_table.hpp"
 #include "swarmbot/experiment/scenario.hpp"
 #include "swarmbot/hal/socketcan/authentication.hpp"
 
@@ -25,12 +26,11 @@ struct Options {
     std::vector<socketcan::MacKey> keys;        // --key-files: robot k's key; empty: no authentication
 };
 
-struct ParseResult {
-    std::optional<Options> options;  // on success
-    std::string help;                // --help: print it, exit 0
-    std::string error;               // otherwise: print it, exit 2
-};
+using ParseResult = swarmbot::programs::ParseResult<Options>;  // options, or help (exit 0), or error (exit 2)
 
-ParseResult parse_options(int argc, char** argv);
+ParseResult parse_options(int argc, const char* const* argv);
+
+// The flag table (its rows check each value; --help is its help()).
+const programs::Table& options_table();
 
 }  // namespace swarmbot::board_emulator

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "flag_table.hpp"
+
 namespace sbot_monitor {
 
 struct Options {
@@ -14,12 +16,11 @@ struct Options {
     double duration_s = 0.0;              // 0: until SIGINT/SIGTERM
 };
 
-struct ParseResult {
-    std::optional<Options> options;  // on success
-    std::string help;                // --help: print it, exit 0
-    std::string error;               // otherwise: print it, exit 2
-};
+using ParseResult = swarmbot::programs::ParseResult<Options>;  // options, or help (exit 0), or error (exit 2)
 
-ParseResult parse_options(int argc, char** argv);
+ParseResult parse_options(int argc, const char* const* argv);
+
+// The flag table (its rows check each value; --help is its help()).
+const swarmbot::programs::Table& options_table();
 
 }  // namespace sbot_monitor
