@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "bench_hsm_options.hpp"
 #include "swarmbot/hsm/machine.hpp"
 
 namespace {
@@ -201,49 +202,13 @@ Result run_engine(std::uint64_t updates) {
     });
 }
 
-[[noreturn]] void usage_error(const char* message, const char* arg) {
-    std::fprintf(stderr, "bench_hsm: %s '%s' (see --help)\n", message, arg);
-    std::exit(2);
-}
-
-std::uint64_t parse_count(const char* option, const char* text, std::uint64_t max) {
-    if (text == nullptr) usage_error("missing value for", option);
-    char* end = nullptr;
-    if (*text < '0' || *text > '9') usage_error("not a positive integer:", text);
-    const unsigned long long v = std::strtoull(text, &end, 10);
-    if (end == text || *end != '\0' || v == 0 || v > max) usage_error("not a positive integer in range:", text);
-    return v;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::uint64_t updates = 10'000'000;
-    std::uint64_t repeat = 3;
-    const char* only = nullptr;
-    for (int i = 1; i < argc; ++i) {
-        const char* a = argv[i];
-        if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {
-            std::printf(
-                "usage: bench_hsm [--updates N] [--repeat R] [--only switch|hsm]\n"
-                "  Times swarmbot's hsm engine against a hand-written enum+switch machine of the same\n"
-                "  shape, N updates each (default 10000000), best of R runs (default 3), and prints\n"
-                "  nanoseconds per update for both and their ratio (hsm/switch). Exit status 1 if the\n"
-                "  two machines disagree on the final state, accumulator or transition count.\n"
-                "  --only switch|hsm runs just one machine and prints its figures (no comparison).\n");
-            return 0;
-        } else if (std::strcmp(a, "--updates") == 0) {
-            updates = parse_count(a, i + 1 < argc ? argv[++i] : nullptr, 1'000'000'000'000ull);
-        } else if (std::strcmp(a, "--repeat") == 0) {
-            repeat = parse_count(a, i + 1 < argc ? argv[++i] : nullptr, 100);
-        } else if (std::strcmp(a, "--only") == 0) {
-            only = i + 1 < argc ? argv[++i] : nullptr;
-            if (only == nullptr) usage_error("missing value for", a);
-            if (std::strcmp(only, "switch") != 0 && std::strcmp(only, "hsm") != 0) usage_error("--only takes switch or hsm, not", only);
-        } else {
-            usage_error("unknown argument", a);
-        }
-    }
+    const bench_hsm::ParseResult parsed = bench_hsm::parse_options(argc, argv);
+    if (const auto status = swarmbot::programs::exit_before_work("bench_hsm", parsed)) return *status;
+    const std::uint64_t updates = parsed.options->updates, repeat = parsed.options->repeat;
+    const char* only = parsed.options->only.empty() ? nullptr : parsed.options->only.c_str();
 
     if (only != nullptr) {
         const bool hsm_only = std::strcmp(only, "hsm") == 0;

@@ -87,11 +87,13 @@ if(TARGET swarmbot_hal_mock)
       ${ex_dir}/sbot_firmware/options.cpp ${ex_dir}/sbot_board_emulator/options.cpp ${ex_dir}/sbot_monitor/options.cpp
       ${ex_dir}/bench_controller/options.cpp ${PROJECT_SOURCE_DIR}/tests/mock/bench_mock_options.cpp
       ${PROJECT_SOURCE_DIR}/tests/experiment/bench_model_parameter_options.cpp
+      ${PROJECT_SOURCE_DIR}/tests/socketcan/bench_can_options.cpp ${PROJECT_SOURCE_DIR}/tests/bench/bench_hsm_options.cpp
       ${common_dir}/comma_list.cpp ${common_dir}/flag_table.cpp ${common_dir}/output_target.cpp ${common_dir}/printable.cpp
       ${common_dir}/temporary_file.cpp
       MAX_LEN 512
       DICT cli.dict INCLUDES ${cli_includes} DEPENDS_GLOB ${hc_globs} "${ex_dir}/*.hpp" "${ex_dir}/*.cpp"
-      "${PROJECT_SOURCE_DIR}/tests/mock/bench_mock_options.*" "${PROJECT_SOURCE_DIR}/tests/experiment/bench_model_parameter_options.*")
+      "${PROJECT_SOURCE_DIR}/tests/mock/bench_mock_options.*" "${PROJECT_SOURCE_DIR}/tests/experiment/bench_model_parameter_options.*"
+      "${PROJECT_SOURCE_DIR}/tests/socketcan/bench_can_options.*" "${PROJECT_SOURCE_DIR}/tests/bench/bench_hsm_options.*")
     # The merge of hill_crossing --json documents, streamed as merge reads files. Inputs of 8 KB
     # stand for up to 768 KB through fuzz_json's repetition byte (deep nesting, long pieces).
     swarmbot_fuzz_target(json SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_json.cpp ${hc_dir}/json_io.cpp

@@ -3,7 +3,7 @@
 // Input: the argument words after the program name, separated by NUL bytes (a real argv word
 // cannot hold a NUL; every other byte, newline included, can reach the parser). A first word
 // "@fault_sweep", "@evolve_self_assembly", "@sbot_firmware", "@sbot_board_emulator",
-// "@sbot_monitor", "@bench_controller", "@bench_mock" or "@bench_model_parameter" sends the rest to
+// "@sbot_monitor", "@bench_controller", "@bench_mock", "@bench_can", "@bench_hsm" or "@bench_model_parameter" sends the rest to
 // that program's parser; any other input is hill_crossing's.
 // Invariants, checked with __builtin_trap(): no parser throws; an error is one non-empty printable
 // line that starts by naming what it is about (a row of the program's table, merge or sweep, the
@@ -39,7 +39,9 @@
 #include "sbot_firmware/options.hpp"
 #include "sbot_monitor/options.hpp"
 #include "tests/experiment/bench_model_parameter_options.hpp"
+#include "tests/bench/bench_hsm_options.hpp"
 #include "tests/mock/bench_mock_options.hpp"
+#include "tests/socketcan/bench_can_options.hpp"
 #include "swarmbot/experiment/scenario_flags.hpp"
 #include "swarmbot/parameter_table.hpp"
 
@@ -150,6 +152,14 @@ void fuzz_other(const std::string& program, const std::vector<std::string>& args
         const bench_mock::ParseResult r = bench_mock::parse_options(a.argc(), a.ptrs.data());
         check_options(r, bench_mock::options_table(), args);
         if (r.options) check(!r.options->sizes.empty() && r.options->robot_steps >= 1);
+    } else if (program == "@bench_can") {
+        const bench_can::ParseResult r = bench_can::parse_options(a.argc(), a.ptrs.data());
+        check_options(r, bench_can::options_table(), args);
+        if (r.options) check(r.options->ticks >= 1);
+    } else if (program == "@bench_hsm") {
+        const bench_hsm::ParseResult r = bench_hsm::parse_options(a.argc(), a.ptrs.data());
+        check_options(r, bench_hsm::options_table(), args);
+        if (r.options) check(r.options->updates >= 1 && r.options->repeat >= 1 && r.options->repeat <= 100);
     } else if (program == "@bench_model_parameter") {
         const bench_model_parameter::ParseResult r = bench_model_parameter::parse_options(a.argc(), a.ptrs.data());
         check_options(r, bench_model_parameter::options_table(), args);
@@ -158,7 +168,8 @@ void fuzz_other(const std::string& program, const std::vector<std::string>& args
 }
 
 constexpr const char* other_programs[] = {"@fault_sweep",  "@evolve_self_assembly", "@sbot_firmware",        "@sbot_board_emulator",
-                                          "@sbot_monitor", "@bench_controller",     "@bench_model_parameter", "@bench_mock"};
+                                          "@sbot_monitor", "@bench_controller",     "@bench_model_parameter", "@bench_mock",
+                                          "@bench_can",    "@bench_hsm"};
 
 void check_success(const Cli& c) {
     switch (c.mode) {

@@ -71,6 +71,8 @@ def cli_seeds():
         "bench_mock": ["@bench_mock", "--sizes", "3,30", "--robot-steps", "100", "--cpu", "0", "--print-hash"],
         "bench_model_parameter": ["@bench_model_parameter", "--parameter", "gripper_jaw_speed", "--values", "10,0.7",
                                   "--jobs", "2"],
+        "bench_can": ["@bench_can", "--ticks", "20000"],
+        "bench_hsm": ["@bench_hsm", "--updates", "1000", "--repeat", "2", "--only", "hsm"],
     }
     return {name: b"\0".join(w.encode() for w in words) for name, words in lines.items()}
 

@@ -27,12 +27,15 @@ add_test(NAME socketcan_dbc_canmatrix
           --dbc ${SWARMBOT_SBOT_DBC} --tool $<TARGET_FILE:can_tool>)
 set_tests_properties(socketcan_dbc_canmatrix PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
 
-add_executable(bench_can bench_can.cpp)
-target_link_libraries(bench_can PRIVATE swarmbot::hal_socketcan)
+add_executable(bench_can bench_can.cpp bench_can_options.cpp)
+target_link_libraries(bench_can PRIVATE swarmbot::hal_socketcan swarmbot_programs)
 target_include_directories(bench_can PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 swarmbot_warnings(bench_can)
 add_test(NAME bench_can COMMAND bench_can --ticks 20000)
 set_tests_properties(bench_can PROPERTIES LABELS bench TIMEOUT 120)
+# A bad argument exits 2 before any work (label unit).
+add_test(NAME bench_can.bad_argument COMMAND sh -c "$<TARGET_FILE:bench_can> --ticks 0; test $? -eq 2")
+set_tests_properties(bench_can.bad_argument PROPERTIES LABELS unit)
 
 # sbot_board_emulator rejects every bad argument with one line naming it (exit 2), and an absent
 # interface with a clear error (exit 1).

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <vector>
 
+#include "bench_can_options.hpp"
 #include "swarmbot/hal/socketcan/bus_load.hpp"
 #include "swarmbot/hal/socketcan/codec.hpp"
 #include "swarmbot/hal/socketcan/snapshot_assembler.hpp"
@@ -17,24 +18,9 @@ using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
 int main(int argc, char** argv) {
-    long ticks = 100000;
-    for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--help") == 0) {
-            std::printf("usage: bench_can [--ticks N]\n");
-            return 0;
-        }
-        if (std::strcmp(argv[i], "--ticks") == 0 && i + 1 < argc) {
-            char* end = nullptr;
-            ticks = std::strtol(argv[++i], &end, 10);
-            if (*end != '\0' || ticks <= 0) {
-                std::fprintf(stderr, "bench_can: bad value for --ticks: %s\n", argv[i]);
-                return 2;
-            }
-        } else {
-            std::fprintf(stderr, "bench_can: unknown argument: %s\n", argv[i]);
-            return 2;
-        }
-    }
+    const bench_can::ParseResult parsed = bench_can::parse_options(argc, argv);
+    if (const auto status = swarmbot::programs::exit_before_work("bench_can", parsed)) return *status;
+    const auto ticks = static_cast<long>(parsed.options->ticks);
 
     std::printf("bus load per robot per %.0f ms tick at %.0f kbit/s (worst-case bit stuffing; every frame with its E2E counter\n"
                 "and CRC, the status frames and HOST_STATUS with their 24-bit authentication codes, 0 when authentication is off):\n",
