@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "swarmbot/hal.hpp"
+#include "swarmbot/rounding.hpp"
 
 namespace swarmbot {
 
@@ -31,14 +32,6 @@ inline constexpr std::array<ProximityCalibrationPoint, 4> proximity_calibration{
 inline constexpr float proximity_range = 0.20f;  // m, raw reading 0 at and beyond
 
 namespace detail {
-
-// lround() of a finite x in [0, 2^23), without the library call: truncation and x - trunc(x)
-// are exact there, so adding one when the fraction is at least a half rounds half away from
-// zero exactly as lround does.
-inline long round_non_negative(float x) {
-    const long t = static_cast<long>(x);
-    return t + (x - static_cast<float>(t) >= 0.5f ? 1 : 0);
-}
 
 // The logarithms the interpolation of proximity_raw_from_distance() takes of the calibration
 // points: log(distance[i + 1] / distance[i]) and log(raw[i]). They are constants; computing
@@ -71,18 +64,18 @@ inline std::uint16_t proximity_raw_from_distance(float distance) {
     // Every value rounded below is in [0, proximity_raw_max].
     if (distance < c.front().distance) {
         float t = distance / c.front().distance;
-        return static_cast<std::uint16_t>(detail::round_non_negative(proximity_raw_max + t * (c.front().raw - proximity_raw_max)));
+        return static_cast<std::uint16_t>(round_half_away(proximity_raw_max + t * (c.front().raw - proximity_raw_max)));
     }
     if (distance >= c.back().distance) {
         float t = (proximity_range - distance) / (proximity_range - c.back().distance);
-        return static_cast<std::uint16_t>(detail::round_non_negative(t * c.back().raw));
+        return static_cast<std::uint16_t>(round_half_away(t * c.back().raw));
     }
     const detail::ProximityCalibrationLogs& logs = detail::proximity_calibration_logs();
     for (std::size_t i = 0; i + 1 < c.size(); ++i) {
         if (distance < c[i + 1].distance) {
             float t = std::log(distance / c[i].distance) / logs.distance_step[i];
             float log_raw = logs.raw[i] + t * (logs.raw[i + 1] - logs.raw[i]);
-            return static_cast<std::uint16_t>(detail::round_non_negative(std::exp(log_raw)));
+            return static_cast<std::uint16_t>(round_half_away(std::exp(log_raw)));
         }
     }
     return 0;

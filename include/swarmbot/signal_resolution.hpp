@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "swarmbot/hal.hpp"
+#include "swarmbot/rounding.hpp"
 #include "swarmbot/units.hpp"
 
 namespace swarmbot::resolution {
@@ -50,8 +51,8 @@ struct FixedPoint {
         double r = (physical - offset) / factor;
         if (std::isnan(r)) r = -offset / factor;
         if (!(r > static_cast<double>(lo))) return lo;
-        if (!(r < static_cast<double>(hi))) return hi;
-        const auto v = static_cast<std::int64_t>(std::llround(r));
+        if (!(r < static_cast<double>(hi))) return hi;  // so |r| is small enough for round_half_away
+        const auto v = round_half_away(r);
         return v < lo ? lo : (v > hi ? hi : v);
     }
     constexpr double to_physical(std::int64_t raw) const { return static_cast<double>(raw) * factor + offset; }

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
-// units.hpp: pi, the one angle wrap and its edge rule, the control period.
+// units.hpp: pi, the one angle wrap and its edge rule, the control period; rounding.hpp.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
+#include "swarmbot/rounding.hpp"
+#include "swarmbot/random.hpp"
 #include "swarmbot/units.hpp"
 
 using namespace swarmbot;
@@ -124,4 +127,31 @@ TEST_CASE("the control period: 10 Hz, and its seconds", "[units]") {
     CHECK(control_period_ns == 100000000L);
     CHECK(seconds_of(23) == 2.3);  // ticks / 10, not ticks * 0.1 (2.3000000000000003)
     CHECK(seconds_of(0) == 0.0);
+}
+
+TEST_CASE("round_half_away is std::llround: ties, near-ties and random values in float and double", "[units]") {
+    for (double base = -40.0; base <= 40.0; base += 1.0) {
+        for (double d : {0.0, 0.5, -0.5, 0.25, 0.75}) {
+            const double x = base + d;
+            CHECK(round_half_away(x) == std::llround(x));
+            CHECK(round_half_away(std::nextafter(x, 1e9)) == std::llround(std::nextafter(x, 1e9)));
+            CHECK(round_half_away(std::nextafter(x, -1e9)) == std::llround(std::nextafter(x, -1e9)));
+            const auto f = static_cast<float>(x);
+            CHECK(round_half_away(f) == std::llround(f));
+            CHECK(round_half_away(std::nextafter(f, 1e9f)) == std::llround(std::nextafter(f, 1e9f)));
+            CHECK(round_half_away(std::nextafter(f, -1e9f)) == std::llround(std::nextafter(f, -1e9f)));
+        }
+    }
+    Random rng(7);
+    for (int i = 0; i < 100000; ++i) {
+        // Multiples of 1/4096 up to 2^19 (exact halves among them), and a little noise.
+        const double x = static_cast<std::int32_t>(rng.next_u32()) / 4096.0 + (i % 2 ? rng.uniform() * 1e-3 : 0.0);
+        REQUIRE(round_half_away(x) == std::llround(x));
+        const auto f = static_cast<float>(static_cast<std::int32_t>(rng.next_u32()) / 1048576.0);
+        REQUIRE(round_half_away(f) == std::llround(f));
+    }
+    // Up to the edge of exact truncation, and the library beyond it.
+    for (double x : {4503599627370495.5, -4503599627370495.5, 3.9e15 + 0.5, 1e17, -1e17, 9.0e18})
+        CHECK(llround_inline(x) == std::llround(x));
+    CHECK(round_half_away(8388607.5f) == std::llround(8388607.5f));
 }

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "swarmbot/rounding.hpp"
+
 namespace swarmbot::mock {
 
 class Fnv1a {
@@ -28,18 +30,8 @@ private:
     std::uint64_t hash_ = offset_basis;
 };
 
-// llround(v / step). Below 2^52 in magnitude it is computed inline (this runs 4 times per robot
-// per tick): truncation and x - trunc(x) are exact there, so rounding half away from zero gives
-// llround's result exactly.
-inline std::int64_t quantise(double v, double step) {
-    const double x = v / step;
-    if (x > -4.0e15 && x < 4.0e15) {
-        const auto t = static_cast<std::int64_t>(x);
-        const double f = x - static_cast<double>(t);
-        return t + (f >= 0.5 ? 1 : 0) - (f <= -0.5 ? 1 : 0);
-    }
-    return static_cast<std::int64_t>(std::llround(x));
-}
+// llround(v / step), inline (this runs 4 times per robot per tick).
+inline std::int64_t quantise(double v, double step) { return llround_inline(v / step); }
 inline constexpr double hash_position_step = 1e-4;  // m
 inline constexpr double hash_angle_step = 1e-3;     // rad
 
