@@ -161,11 +161,10 @@ CliResult error_result(const std::string& message) {
 CliResult fail(std::string_view flag, std::string_view problem) { return error_result(table().error(flag, problem)); }
 CliResult bad_value(std::string_view flag, std::string_view value) { return error_result(table().invalid(flag, value)); }
 
-// Every option of a run (what merge, --print-fsm and the lists do not accept), in table order.
-constexpr const char* run_flags[] = {"--strategy", "--hill-slope", "--hill-angle", "--robots", "--robots-sweep", "--trials",
-                                     "--seed",     "--time-limit", "--jobs",       "--shard",  "--json",         "--csv",
-                                     "--svg",      "--replay",     "--noise",      "--without", "--only",        "--set",
-                                     "--params",   "--yes"};
+// The options that print something and exit, with the two that choose what they print; every
+// other option of the table is a run's (what merge, --print-fsm and the lists do not accept).
+constexpr std::initializer_list<const char*> print_flags = {"--print-fsm", "--format", "--controller", "--list-refinements",
+                                                            "--list-parameters"};
 
 // The first of `flags` given, or nullptr.
 const char* first_given(const programs::Values& v, std::initializer_list<const char*> flags) {
@@ -173,9 +172,12 @@ const char* first_given(const programs::Values& v, std::initializer_list<const c
         if (v.given(f)) return f;
     return nullptr;
 }
-const char* first_run_flag(const programs::Values& v) {
-    for (const char* f : run_flags)
-        if (v.given(f)) return f;
+// The first run option given (in table order), or nullptr; `except` is not counted.
+const char* first_run_flag(const programs::Values& v, std::string_view except = {}) {
+    for (const programs::Flag& f : table().flags) {
+        const bool print_flag = std::find(print_flags.begin(), print_flags.end(), f.name) != print_flags.end();
+        if (f.name.starts_with("--") && !print_flag && f.name != except && v.given(f.name)) return f.name.c_str();
+    }
     return nullptr;
 }
 
@@ -308,10 +310,8 @@ std::optional<std::string> parse_outputs(const programs::Values& v, Cli& c) {
 }
 
 CliResult parse_merge(const programs::Values& v) {
-    for (const char* flag : run_flags)
-        if (std::string_view(flag) != "--json" && v.given(flag))
-            return fail(flag, "not accepted with merge (merge takes FILE... --json OUT)");
-    if (const char* flag = first_given(v, {"--print-fsm", "--format", "--controller", "--list-refinements", "--list-parameters"}))
+    if (const char* flag = first_run_flag(v, "--json")) return fail(flag, "not accepted with merge (merge takes FILE... --json OUT)");
+    if (const char* flag = first_given(v, print_flags))
         return fail(flag, "not accepted with merge");
     if (!v.given("--json")) return fail("--json", "required with merge (the merged output)");
     Cli c;

@@ -6,6 +6,9 @@ if(NOT TARGET swarmbot::hal_socketcan)
   return()
 endif()
 set(SWARMBOT_UML_RUN "${PROJECT_SOURCE_DIR}/tools/uml/run-in-uml.sh")
+# The lockstep tests below (hil_emulator, hil_attacks, hil_memcheck) take both cores
+# (PROCESSORS 2): a lockstep trial times out on a tick the boards send late, and a test sharing
+# the machine made one late under load (the firmware safe-stopped on stale data; docs/hil.md).
 
 add_executable(hil_can hil_can.cpp hil_firmware.cpp)
 target_link_libraries(hil_can PRIVATE swarmbot_catch_main swarmbot::hal_socketcan)
@@ -49,8 +52,6 @@ if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing 
                        SWARMBOT_HIL3_STRATEGIES=basic,coordination SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
                        SWARMBOT_HIL3_MAX_TICKS=600 SWARMBOT_HIL3_AUTHENTICATE=coordination
                    $<TARGET_FILE:hil_emulator>)
-  # Both cores (PROCESSORS 2): the lockstep trial times out on a tick the boards send late, and a test
-  # sharing the machine made one late under load (the firmware safe-stopped on stale data).
   set_tests_properties(hil_emulator PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 240 RESOURCE_LOCK swarmbot_vcan PROCESSORS 2)
 endif()
 
@@ -76,8 +77,6 @@ if(TARGET sbot_firmware AND TARGET sbot_board_emulator AND TARGET hill_crossing)
                        SWARMBOT_HILL_CROSSING=$<TARGET_FILE:hill_crossing> SWARMBOT_INJECTOR=$<TARGET_FILE:can_injector>
                        SWARMBOT_ATTACK_STRATEGY=basic SWARMBOT_ATTACK_SLOPE=30 SWARMBOT_ATTACK_SEED=1 SWARMBOT_ATTACK_TIME_LIMIT=20
                    $<TARGET_FILE:hil_attacks>)
-  # Both cores (PROCESSORS 2): the lockstep trial times out on a tick the boards send late, and a test
-  # sharing the machine made one late under load (the firmware safe-stopped on stale data).
   set_tests_properties(hil_attacks PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 440 RESOURCE_LOCK swarmbot_vcan PROCESSORS 2)
 endif()
 
@@ -107,7 +106,5 @@ if(SWARMBOT_VALGRIND AND TARGET sbot_firmware AND TARGET sbot_board_emulator AND
                        SWARMBOT_HIL3_STRATEGIES=coordination SWARMBOT_HIL3_SLOPE=30 SWARMBOT_HIL3_TIME_LIMIT=300
                        SWARMBOT_HIL3_MAX_TICKS=450 SWARMBOT_HIL3_AUTHENTICATE=coordination
                    $<TARGET_FILE:hil_emulator> "HIL 3*")
-  # Both cores (PROCESSORS 2): the lockstep trial times out on a tick the boards send late, and a test
-  # sharing the machine made one late under load (the firmware safe-stopped on stale data).
   set_tests_properties(hil_memcheck PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 540 RESOURCE_LOCK swarmbot_vcan PROCESSORS 2)
 endif()
