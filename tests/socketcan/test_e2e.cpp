@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
 // End-to-end protection and authentication primitives: the CRC's check value, SipHash-2-4's
 // published test vectors, sealing, key parsing, and the board side's command decoder (complete,
-// incomplete, conflicting and forged host ticks).
+// incomplete, conflicting and forged host ticks, a rogue host's frames interleaved) and the search
+// for the copies that verify.
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <bit>
 #include <cstdio>
+#include <set>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 #include "swarmbot/hal/socketcan/codec.hpp"
@@ -163,4 +167,51 @@ TEST_CASE("with a key the board side takes only authentic host ticks, and a conf
     for (const Frame& f : encode_commands(c, 8, HostState::active, 0, &key)) d.feed(f);
     CHECK(d.host_status_count() == 2);
     CHECK(d.commands().left_track_speed == Approx(c.left_track_speed).margin(1e-4));
+}
+
+TEST_CASE("with a key the genuine host tick is taken however a rogue host's frames of that tick interleave with it", "[e2e][auth][commands]") {
+    const MacKey key = key_00_0f();
+    Random rng(5);
+    const ActuatorCommands c = test_data::random_commands(rng);
+    const ActuatorCommands r = test_data::random_commands(rng);
+    const CommandFrames genuine = encode_commands(c, 9, HostState::active, 0, &key);
+    const CommandFrames rogue = encode_commands(r, 9, HostState::active);  // no key: its code is wrong
+    for (std::size_t i = 0; i < 4; ++i) REQUIRE_FALSE(genuine[i] == rogue[i]);
+    // Every merge of the two five-frame sequences that keeps each sender's order: the bit mask
+    // says which of the ten frames are the rogue's.
+    int merges = 0;
+    for (unsigned m = 0; m < 1024; ++m) {
+        if (__builtin_popcount(m) != 5) continue;
+        ++merges;
+        CommandDecoder d(&key);
+        std::size_t g = 0, b = 0;
+        for (unsigned k = 0; k < 10; ++k) d.feed((m >> k) & 1u ? rogue[b++] : genuine[g++]);
+        INFO("rogue frames at mask " << m);
+        CHECK(d.host_status_count() == 1);
+        CHECK(d.last_message().frames == genuine);
+        CHECK(d.rejected()[HostReject::forged] + d.rejected()[HostReject::incomplete] == 1);
+    }
+    CHECK(merges == 252);
+}
+
+TEST_CASE("the search for verifying copies tries every subset of up to four slots, and a bounded set beyond", "[e2e][auth]") {
+    for (unsigned alternatives : {0u, 0x1u, 0x5u, 0xBu, 0xF0u, 0x1Fu, 0xFFFFu}) {
+        std::vector<unsigned> tried;
+        CHECK_FALSE(find_verifying_swap(alternatives, [&](unsigned swap) {
+            tried.push_back(swap);
+            return false;
+        }));
+        const int n = std::popcount(alternatives);
+        INFO("alternatives " << alternatives);
+        CHECK(tried.front() == 0u);
+        for (unsigned s : tried) CHECK((s & ~alternatives) == 0u);
+        const std::set<unsigned> distinct(tried.begin(), tried.end());
+        CHECK(distinct.size() == tried.size());
+        if (n <= max_exhaustive_swap_slots) CHECK(tried.size() == (std::size_t{1} << n));
+        else CHECK(tried.size() == static_cast<std::size_t>(n) + 2);  // none, each alone, all
+    }
+    // The first combination that verifies is the one taken.
+    unsigned taken = 0;
+    CHECK(find_verifying_swap(0xFu, [&](unsigned swap) { return swap == 0x6u ? (taken = swap, true) : false; }));
+    CHECK(taken == 0x6u);
 }

@@ -13,6 +13,7 @@
 // No allocation, no exceptions in the code path; read_key_file is for program start-up.
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -109,6 +110,28 @@ inline std::uint32_t tick_mac(const MacKey& key, MacDomain domain, std::uint16_t
         h.update(g.data.data(), g.len <= max_frame_len ? g.len : max_frame_len);
     }
     return static_cast<std::uint32_t>(h.finish() & mac_mask);
+}
+
+// The search a receiver makes for the frames of a tick that verify, where a second, conflicting
+// copy arrived for the slots in `alternatives`: `verifies_with(swap)` tries the tick with the
+// copies of the slots in `swap`. Every subset is tried (the empty one first) when there are at
+// most max_exhaustive_swap_slots, as two senders' frames of one tick may interleave in any order;
+// beyond that none, each one alone, then all, so a flood of copies costs a bounded search.
+inline constexpr int max_exhaustive_swap_slots = 4;
+template <class Verifies>
+bool find_verifying_swap(unsigned alternatives, Verifies&& verifies_with) {
+    if (std::popcount(alternatives) <= max_exhaustive_swap_slots) {
+        unsigned swap = 0;
+        do {
+            if (verifies_with(swap)) return true;
+            swap = (swap - alternatives) & alternatives;  // the next subset
+        } while (swap != 0);
+        return false;
+    }
+    if (verifies_with(0u)) return true;
+    for (unsigned slot = 1; slot != 0 && slot <= alternatives; slot <<= 1)
+        if ((alternatives & slot) && verifies_with(slot)) return true;
+    return verifies_with(alternatives);
 }
 
 // A key as text: 32 hexadecimal digits (either case), surrounding white space allowed.

@@ -112,22 +112,17 @@ inline std::uint32_t board_tick_mac(const MacKey& key, const BoardTick& b, Devic
 }
 
 // Whether the tick carries the robot's code; conflicting copies that make it verify replace the
-// first ones: tried one slot at a time, then all at once (a forger's frames first, the board's
-// second).
+// first ones (find_verifying_swap says which combinations are tried).
 inline bool authenticate(const MacKey& key, BoardTick& b, Device d) {
     const auto code = [](const BoardTick& t) { return status_mac(t.frame[0]); };
-    const auto verifies_with = [&](SlotMask swap) {
+    return find_verifying_swap(b.alternatives, [&](unsigned swap) {
         BoardTick trial = b;
         for (std::size_t s = 0; s < max_board_slots; ++s)
             if ((swap >> s) & 1u) trial.frame[s] = b.alternative[s];
         if (board_tick_mac(key, trial, d) != code(trial)) return false;
         b.frame = trial.frame;
         return true;
-    };
-    if (verifies_with(0)) return true;
-    for (std::size_t s = 0; s < max_board_slots; ++s)
-        if (((b.alternatives >> s) & 1u) && verifies_with(static_cast<SlotMask>(1u << s))) return true;
-    return (b.alternatives & (b.alternatives - 1)) != 0 && verifies_with(b.alternatives);
+    });
 }
 
 }  // namespace swarmbot::socketcan

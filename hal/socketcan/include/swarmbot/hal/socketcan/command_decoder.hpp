@@ -129,22 +129,18 @@ private:
         return CommandFeed::message;
     }
 
-    // The code over the frames as staged, else with the conflicting copies swapped in: one at a
-    // time, then all (a second host's whole set first, the genuine one second).
+    // The code over the frames as staged, else with conflicting copies swapped in
+    // (find_verifying_swap: a second host's frames may interleave with the genuine ones).
     bool verify(HostMessage& msg, std::uint8_t alternatives) const {
         const std::uint32_t mac = host_status_mac(msg.frames[4]);
-        const auto verifies_with = [&](std::uint8_t swap) {
+        return find_verifying_swap(alternatives, [&](unsigned swap) {
             CommandFrames trial = msg.frames;
             for (std::size_t i = 0; i < 4; ++i)
                 if (swap & (1u << i)) trial[i] = alternative_[i];
             if (host_mac(*key_, msg.tick, trial) != mac) return false;
             msg.frames = trial;
             return true;
-        };
-        if (verifies_with(0)) return true;
-        for (std::size_t i = 0; i < 4; ++i)
-            if ((alternatives & (1u << i)) && verifies_with(static_cast<std::uint8_t>(1u << i))) return true;
-        return (alternatives & (alternatives - 1)) != 0 && verifies_with(alternatives);
+        });
     }
 
     const MacKey* key_ = nullptr;
