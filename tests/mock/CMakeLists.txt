@@ -10,6 +10,9 @@ swarmbot_catch_test(test_mock_integration LABEL integration
   SOURCES test_toppling.cpp test_collisions.cpp test_determinism.cpp
   LIBS swarmbot::hal_mock)
 
+# The two-phase tick at 1, 2 and 8 threads (label integration; about 2 s).
+swarmbot_catch_test(test_mock_two_phase LABEL integration SOURCES test_two_phase.cpp LIBS swarmbot::hal_mock)
+
 # Every public header compiles on its own (one tiny translation unit per header).
 file(GLOB mock_headers RELATIVE "${PROJECT_SOURCE_DIR}/hal/mock/include"
      "${PROJECT_SOURCE_DIR}/hal/mock/include/swarmbot/hal/mock/*.hpp")

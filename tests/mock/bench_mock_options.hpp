@@ -17,6 +17,9 @@ struct Options {
     std::vector<std::size_t> sizes{3, 30, 300, 3000};
     std::optional<int> cpu;  // --cpu: pin to this logical CPU
     bool print_hash = false;
+    bool previous_tick = false;  // --sensing previous_tick: the two-phase tick
+    std::vector<std::size_t> threads{1};  // --threads: thread counts, each size run at each
+    bool construction = false;  // --construction: time World::create only
 };
 
 using ParseResult = swarmbot::programs::ParseResult<Options>;  // options, or help (exit 0), or error (exit 2)

@@ -2,7 +2,8 @@
 #pragma once
 // Omnidirectional camera model.
 //
-// Every lit LED group of every other robot becomes a blob when the LED (on that robot's ring,
+// Every lit LED group of every other robot (lit as WorldState::leds_seen() gives them: as last
+// written, or as of the last step, by sim.sensing) becomes a blob when the LED (on that robot's ring,
 // radius sbot.radius, at its group's bearing) is within sbot.camera_range of the observer's
 // centre and the straight line from the observer's centre to the LED does not pass through the
 // body (disc) of a third robot. The observer's own body never occludes (the camera looks down
@@ -136,10 +137,10 @@ struct CameraRanking {
         cand.begin[a] = static_cast<std::uint16_t>(n);
         double max2 = 0.0;
         if (!(nb.gap[a] > range)) {  // else its ring is beyond range everywhere
-            const ActuatorCommands& cmd = w.commands[nb.index[a]];
+            const std::array<Colour, led_count>& lit = w.leds_seen(nb.index[a]);
             // led[k] = centre + out_dir * r, as WorldState::rebuild_grid() computes it.
             const std::array<Vec2, led_count>& led = w.led_positions[nb.slot[a]];
-            max2 = append_lit_leds(led.data(), cmd.leds.data(), o, range2, facing, Vec2{nb.hx[a], nb.hy[a]}, out, n);
+            max2 = append_lit_leds(led.data(), lit.data(), o, range2, facing, Vec2{nb.hx[a], nb.hy[a]}, out, n);
         }
         cand.max2[a] = max2;
     }

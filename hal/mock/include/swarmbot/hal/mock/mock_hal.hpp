@@ -6,8 +6,10 @@
 // deactivate(). read() and write() outside the active state return not_configured/not_active
 // errors and change nothing. activate() and deactivate() command the safe state (tracks and
 // turret stopped, gripper unchanged, LEDs off). read() builds a fresh snapshot from the world as
-// it is now (every age 0, camera complete, light visible); write() stores the commands that the
-// next World::step() applies. A command with a non-finite speed is refused: the robot is put in
+// it is now (every age 0, camera complete, light visible; the LEDs a camera sees: sim.sensing,
+// parameters.hpp); write() stores the commands that the next World::step() applies. Under
+// sim.sensing previous_tick, read() writes nothing that another robot's read() uses, so different
+// robots' HALs may be read and written on different threads (World::each_robot). A command with a non-finite speed is refused: the robot is put in
 // the safe state and write() reports a device_error fault for the device concerned.
 // Resolution: the s-bot's boards measure and obey in fixed steps (swarmbot/signal_resolution.hpp,
 // the scalings of the CAN protocol). With Resolution::boards, read() delivers every reading at
@@ -87,7 +89,9 @@ public:
         snapshot.right_track_speed = r.measured_right;
         snapshot.age.fill(0.0f);
         if (resolution_ == Resolution::boards) resolution::quantise_sensors(snapshot);
-        w.pose_hash.absorb_through(index_);  // the trajectory hash, a robot at a time (world_pose_hash.hpp)
+        // The trajectory hash, a robot at a time (world_pose_hash.hpp). Not under previous_tick,
+        // where robots may be read in parallel: World::step() absorbs the rest in robot order.
+        if (w.params.sim.sensing == SensingModel::same_tick) w.pose_hash.absorb_through(index_);
         return remember(HalStatus::good());
     }
 

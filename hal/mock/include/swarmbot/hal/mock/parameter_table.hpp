@@ -116,6 +116,11 @@ inline constexpr table_detail::Row world_parameters[] = {
         true, table_detail::choice, "a bound reached only in pile-ups", "collision projection passes per substep, at most"),
     table_detail::in<&WorldParams::sim, &SimParams::collision_tolerance>("sim.collision_tolerance", "m", {0.0, 0.001, true, false}, false,
         table_detail::choice, "a tenth of a millimetre", "overlap left unresolved"),
+    {"sim.sensing", "", table_detail::closed(0.0, 1.0), true, table_detail::choice,
+     "0 keeps earlier results; 1 is a real camera's frame latency and lets robots be sensed in parallel (docs/mock.md)",
+     "LEDs a camera sees: 0 as last written this tick (robot order), 1 as of the previous step",
+     +[](const WorldParams& w) { return w.sim.sensing == SensingModel::previous_tick ? 1.0 : 0.0; },
+     +[](WorldParams& w, double v) { w.sim.sensing = v != 0.0 ? SensingModel::previous_tick : SensingModel::same_tick; }},
     // ---- fault injection (off by default) ----
     table_detail::in<&WorldParams::faults, &FaultParams::camera_miss_probability>("faults.camera_miss_probability", "",
         table_detail::closed(0.0, 1.0), false, table_detail::choice, "off: the sensor models are exact", "each blob missed with this chance"),

@@ -119,12 +119,23 @@ struct SbotParams {
     double proximity_half_angle_deg = 12.0;
 };
 
+// What a camera sees of the other robots' LEDs within a tick (docs/mock.md).
+//   same_tick:     the LEDs as last written: robot j, read after robot i < j wrote this tick,
+//                  sees i's new LEDs and the LEDs of robots i > j from the previous tick (the
+//                  result depends on the order robots are read in; results of earlier versions).
+//   previous_tick: the LEDs as of the last World::step() for every robot, whatever the order
+//                  (a real camera's frame latency gives the same); sensing then writes nothing
+//                  that sensing reads, so robots can be sensed in parallel (World::set_threads).
+enum class SensingModel : std::uint8_t { same_tick, previous_tick };
+
 struct SimParams {
     int substeps = 2;              // motion + collision substeps per 100 ms control period
     // Upper bound on projection passes per substep (collisions.hpp); passes stop as soon as no
     // pair overlaps by more than collision_tolerance, so the bound only matters in pile-ups.
     int collision_iterations = 50;
     double collision_tolerance = 1e-4;  // m
+    // Modelling choice: same_tick keeps every earlier result; previous_tick is needed for threads.
+    SensingModel sensing = SensingModel::same_tick;
 };
 
 struct WorldParams {

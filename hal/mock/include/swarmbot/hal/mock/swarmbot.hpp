@@ -163,10 +163,11 @@ Twist fit_twist(const WorldState& w, std::size_t b, DriveOf&& drive_of) {
     return t;
 }
 
-// Advance every body that has not toppled by h seconds.
-inline void move_bodies(WorldState& w, double h) {
+// Advance bodies [first, last) that have not toppled by h seconds. A body's motion reads and
+// writes only its own members, so ranges of bodies can move on different threads.
+inline void move_bodies(WorldState& w, double h, std::size_t first, std::size_t last) {
     const double b_sep = w.params.sbot.track_separation;
-    for (std::size_t b = 0; b < w.body_count; ++b) {
+    for (std::size_t b = first; b < last; ++b) {
         const std::uint32_t* m = w.body_members.data() + w.body_start[b];
         const std::size_t count = w.body_size(b);
         if (w.robots[m[0]].toppled) continue;
@@ -200,5 +201,8 @@ inline void move_bodies(WorldState& w, double h) {
         }
     }
 }
+
+// Advance every body that has not toppled by h seconds.
+inline void move_bodies(WorldState& w, double h) { move_bodies(w, h, 0, w.body_count); }
 
 }  // namespace swarmbot::mock

@@ -145,6 +145,8 @@ inline std::optional<WorldError> validate_simulation(const WorldParams& p) {
         return WorldError{"sim.collision_iterations", "must be in [1, 1000]"};
     if (!(std::isfinite(p.sim.collision_tolerance) && p.sim.collision_tolerance > 0.0 && p.sim.collision_tolerance <= 0.001))
         return WorldError{"sim.collision_tolerance", "must be in (0, 0.001] m"};
+    if (p.sim.sensing != SensingModel::same_tick && p.sim.sensing != SensingModel::previous_tick)
+        return WorldError{"sim.sensing", "must be same_tick (0) or previous_tick (1)"};
     return std::nullopt;
 }
 

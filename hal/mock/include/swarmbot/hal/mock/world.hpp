@@ -10,10 +10,16 @@
 //   2. sim.substeps times: bodies move (swarmbot.hpp), then collisions are resolved
 //      (collisions.hpp);
 //   3. every robot's quantised pose is kept for the trajectory hash (absorbed in robot order
-//      by the next MockHAL reads, the next step or trajectory_hash(): see world_pose_hash.hpp);
+//      by the next MockHAL reads, the next step or trajectory_hash(): see world_pose_hash.hpp)
+//      and, with sim.sensing previous_tick, its commanded LEDs are shown (what cameras see
+//      until the next step: parameters.hpp, SensingModel);
 //   4. the tick counter advances and toppling is evaluated (toppling.hpp), which changes no
 //      pose.
-// step() does not allocate, visits robots in index order, and is deterministic bit for bit.
+// step() does not allocate and is deterministic bit for bit. With set_threads(n > 1) the parts
+// that touch each robot or body on its own (LEDs, motion, headings, LED positions) run on n
+// threads, the rest (grippers, grids, collisions, toppling) in index order on one; each_robot()
+// runs a controller's read/decide/write for every robot on the same threads. Results do not
+// depend on the thread count.
 //
 // Frame conventions are those of swarmbot/hal.hpp: angles counter-clockwise seen from above;
 // the arena spans [0, arena_length] x [0, arena_width].
@@ -38,6 +44,7 @@
 #include "swarmbot/hal/mock/toppling.hpp"
 #include "swarmbot/hal/mock/trajectory_hash.hpp"
 #include "swarmbot/hal/mock/validation.hpp"
+#include "swarmbot/hal/mock/worker_pool.hpp"
 #include "swarmbot/hal/mock/world_state.hpp"
 
 namespace swarmbot::mock {
@@ -100,7 +107,7 @@ public:
         if (regroup) rebuild_bodies(w);
         const double h = control_period / static_cast<double>(w.params.sim.substeps);
         for (int k = 0; k < w.params.sim.substeps; ++k) {
-            move_bodies(w, h);
+            in_parts(w.body_count, cheap, [&w, h](std::size_t b, std::size_t e) { move_bodies(w, h, b, e); });
             w.rebuild_contact_grid();
             resolve_collisions(w);
         }
@@ -108,15 +115,46 @@ public:
         // for the trajectory hash, which absorbs them later, in robot order (world_pose_hash.hpp).
         // Poses are not changed by the grid rebuild or toppling, so they are taken before them.
         w.pose_hash.absorb_all();  // what the previous step left, before this step's
-        for (std::size_t i = 0; i < w.size(); ++i) {
-            RobotState& r = w.robots[i];
-            r.heading_dir = unit(r.heading);
-            w.pose_hash.record(i, r.position.x, r.position.y, r.heading, r.track_angle);
-        }
+        const bool show = w.params.sim.sensing == SensingModel::previous_tick;
+        in_parts(w.size(), cheap, [&w, show](std::size_t b, std::size_t e) {
+            if (show) w.show_leds(b, e);  // what cameras see until the next step
+            for (std::size_t i = b; i < e; ++i) {
+                RobotState& r = w.robots[i];
+                r.heading_dir = unit(r.heading);
+                w.pose_hash.record(i, r.position.x, r.position.y, r.heading, r.track_angle);
+            }
+        });
         w.pose_hash.pend_recorded();
-        w.rebuild_grid();
+        w.sort_grid();
+        in_parts(w.size(), cheap, [&w](std::size_t b, std::size_t e) { w.place_leds(b, e); });
         ++w.tick;
         apply_toppling(w);
+    }
+
+    // Threads that step() and each_robot() use, in [1, WorkerPool::max_threads] (default 1).
+    // More than one needs sim.sensing previous_tick. Results are the same bit for bit for every
+    // count: the parts that run in parallel each write only their own robots or bodies, and
+    // everything that depends on order (grippers, collisions, the hash) stays serial.
+    HookResult set_threads(std::size_t threads) {
+        if (threads < 1 || threads > WorkerPool::max_threads) return WorldError{"threads", "must be in [1, 64]"};
+        if (threads > 1 && s_->params.sim.sensing != SensingModel::previous_tick)
+            return WorldError{"threads", "more than one thread needs sim.sensing previous_tick (1)"};
+        pool_.reset();
+        if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
+        return {};
+    }
+    std::size_t threads() const { return pool_ ? pool_->threads() : 1; }
+
+    // Calls f(i) once for every robot i, on threads() threads: robots are split into threads()
+    // fixed contiguous ranges (worker_pool.hpp). f may use hal(i) (read, write) and what it
+    // keeps per robot; it must not call step() or a test hook. With more than one thread nothing
+    // that sensing reads is written meanwhile (sim.sensing previous_tick, set_threads()).
+    template <class F>
+    void each_robot(F&& f) {
+        s_->ensure_grid();  // before the threads: read() then finds it current
+        in_parts(s_->size(), 16, [&f](std::size_t b, std::size_t e) {
+            for (std::size_t i = b; i < e; ++i) f(i);
+        });
     }
 
     std::uint64_t tick() const { return s_->tick; }
@@ -272,8 +310,18 @@ public:
 private:
     World() = default;
 
+    // f(begin, end) over [0, n), split over the pool's threads when there is one and each part
+    // would have at least min_per_thread items (WorkerPool::for_ranges).
+    template <class F>
+    void in_parts(std::size_t n, std::size_t min_per_thread, F&& f) {
+        if (pool_) pool_->for_ranges(n, f, min_per_thread);
+        else f(std::size_t{0}, n);
+    }
+    static constexpr std::size_t cheap = 512;  // items per thread below which a cheap loop stays on one
+
     std::unique_ptr<WorldState> s_;  // on the heap: MockHALs keep a stable pointer across moves
     std::vector<MockHAL> hals_;
+    std::unique_ptr<WorkerPool> pool_;  // set_threads(n > 1)
 };
 
 // Either a World or the reason it could not be made.
@@ -314,6 +362,7 @@ inline WorldResult World::create(const WorldParams& params) {
 
     w.robots.assign(n, RobotState{});
     w.commands.assign(n, ActuatorCommands::safe());
+    w.shown_leds.assign(n, ActuatorCommands::safe().leds);
     w.body_of.assign(n, 0);
     w.body_start.assign(n + 1, 0);
     w.body_members.assign(n, 0);

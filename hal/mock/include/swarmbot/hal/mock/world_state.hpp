@@ -58,6 +58,8 @@ struct WorldState {
     Vec2 axis{1.0, 0.0};  // unit vector from the start zone centre towards the light
     std::vector<RobotState> robots;
     std::vector<ActuatorCommands> commands;  // what each robot's MockHAL last accepted
+    // Each robot's LEDs as of the last step (sim.sensing previous_tick: what cameras see).
+    std::vector<std::array<Colour, led_count>> shown_leds;
 
     // Rigid bodies: a lone robot is a body of one. Members of body b are
     // body_members[body_start[b] .. body_start[b + 1]), ascending; bodies are ordered by their
@@ -98,6 +100,15 @@ struct WorldState {
     }
 
     std::size_t size() const { return robots.size(); }
+
+    // The LEDs of robot i that cameras see now (parameters.hpp, SensingModel).
+    const std::array<Colour, led_count>& leds_seen(std::size_t i) const {
+        return params.sim.sensing == SensingModel::previous_tick ? shown_leds[i] : commands[i].leds;
+    }
+    // The LEDs the robots' commands light, shown from now on (World::step, previous_tick).
+    void show_leds(std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) shown_leds[i] = commands[i].leds;
+    }
     double radius() const { return params.sbot.radius; }
 
     // Largest centre-to-centre distance any neighbour query needs (camera: LED on the far
@@ -138,22 +149,31 @@ struct WorldState {
     }
 
     void rebuild_grid() {
+        sort_grid();
+        place_leds(0, robots.size());
+    }
+    // rebuild_grid() in two parts: the entries in cell order, then the LED positions of entries
+    // [begin, end) (each entry's own: ranges can be placed on different threads).
+    void sort_grid() {
         grid.rebuild(robots.size(), [this](std::size_t i) {
             return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
         });
-        // Every robot's LED positions as of these entries, once per rebuild rather than once
-        // per observer that sees them (sized on the first rebuild, in World::create).
+        // Sized on the first rebuild, in World::create.
         if (led_positions.size() != robots.size()) led_positions.assign(robots.size(), {});
+        grid_dirty = false;
+    }
+    // Every robot's LED positions as of the grid's entries, once per rebuild rather than once
+    // per observer that sees them.
+    void place_leds(std::size_t begin, std::size_t end) {
         const double r = radius();
         const GridEntry* e = grid.entries().data();
-        for (std::size_t k = 0; k < robots.size(); ++k) {
+        for (std::size_t k = begin; k < end; ++k) {
             const double c = e[k].heading_dir.x, s = e[k].heading_dir.y;
             for (std::size_t l = 0; l < led_count; ++l) {
                 const Vec2 out_dir = rotate(led_dirs[l], c, s);
                 led_positions[k][l] = {e[k].position.x + out_dir.x * r, e[k].position.y + out_dir.y * r};
             }
         }
-        grid_dirty = false;
     }
     void refresh_directions() {
         for (RobotState& r : robots) r.heading_dir = unit(r.heading);
