@@ -116,6 +116,35 @@ inline double separate_pairs(WorldState& w) {
     return worst;
 }
 
+// Marks for a visit the contact-grid positions in the 3 x 3 cells around robot's entry.
+inline void mark_around(WorldState& w, std::uint32_t robot) {
+    const SpatialGrid& g = w.contact_grid;
+    CollisionScratch& s = w.collision;
+    g.for_each_near(g.entries()[g.slot_of(robot)].position, [&](const GridEntry& e) {
+        const std::size_t slot = g.position_of(e);
+        s.visit[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+    });
+}
+
+// Visits, in grid order, the positions marked in collision.visit and those around every robot
+// the visits move (after the current position); returns the largest penetration found (m).
+inline double separate_marked_pairs(WorldState& w) {
+    CollisionScratch& s = w.collision;
+    double worst = 0.0;
+    std::size_t marked = s.moved_now_count;  // robots moved by this pass whose cells are marked
+    for (std::size_t word = 0; word < s.visit.size(); ++word) {
+        while (s.visit[word] != 0) {
+            const std::uint64_t bits = s.visit[word];
+            const std::size_t bit = static_cast<std::size_t>(std::countr_zero(bits));
+            worst = std::max(worst, separate_entry(w, word * 64 + bit));
+            for (; marked < s.moved_now_count; ++marked) mark_around(w, s.moved_now[marked]);
+            // Positions up to this one are behind: only later ones are still to visit.
+            s.visit[word] &= ~((std::uint64_t{2} << bit) - 1);
+        }
+    }
+    return worst;
+}
+
 // The same pass, for a pass after the first, visiting only the grid positions where a pair may
 // overlap. A pair of robots that neither the previous pass nor this one (so far) moved cannot:
 // both stood still through the previous pass, whose grid entries were their positions then, so
@@ -127,30 +156,42 @@ inline double separate_pairs(WorldState& w) {
 // the current position). Every other position's pairs are left alone by a full pass too, so the
 // pushes, their order and the largest penetration are those of separate_pairs().
 inline double separate_pairs_after_moves(WorldState& w) {
-    const SpatialGrid& g = w.contact_grid;
     CollisionScratch& s = w.collision;
     std::fill(s.visit.begin(), s.visit.end(), std::uint64_t{0});
-    auto mark_around = [&](std::uint32_t robot) {
-        g.for_each_near(g.entries()[g.slot_of(robot)].position, [&](const GridEntry& e) {
-            const std::size_t slot = g.position_of(e);
-            s.visit[slot >> 6] |= std::uint64_t{1} << (slot & 63);
-        });
-    };
-    for (std::size_t m = 0; m < s.moved_before_count; ++m) mark_around(s.moved_before[m]);
-    double worst = 0.0;
-    std::size_t marked = s.moved_now_count;  // robots moved by this pass whose cells are marked
-    for (std::size_t word = 0; word < s.visit.size(); ++word) {
-        while (s.visit[word] != 0) {
-            const std::uint64_t bits = s.visit[word];
-            const std::size_t bit = static_cast<std::size_t>(std::countr_zero(bits));
-            worst = std::max(worst, separate_entry(w, word * 64 + bit));
-            for (; marked < s.moved_now_count; ++marked) mark_around(s.moved_now[marked]);
-            // Positions up to this one are behind: only later ones are still to visit.
-            s.visit[word] &= ~((std::uint64_t{2} << bit) - 1);
-        }
-    }
-    return worst;
+    for (std::size_t m = 0; m < s.moved_before_count; ++m) mark_around(w, s.moved_before[m]);
+    return separate_marked_pairs(w);
 }
+
+// Whether some pair of the robot at contact-grid position k with a robot of higher index passes
+// the tests before separate_entry(k)'s push (other body, entry within the candidate distance,
+// centres nearer than 2 radius). Reads only.
+inline bool entry_overlaps(const WorldState& w, std::size_t k) {
+    const double r2 = 2.0 * w.radius(), r2sq = r2 * r2;
+    const double cand = w.contact_range(), cand_sq = cand * cand;
+    const GridEntry& ei = w.contact_grid.entries()[k];
+    const Vec2 pi = w.robots[ei.index].position;
+    bool any = false;
+    w.contact_grid.for_each_near(ei.position, [&](const GridEntry& ej) {
+        if (any || ej.index <= ei.index || ej.body == ei.body) return;
+        if ((ej.position - ei.position).norm2() >= cand_sq) return;
+        any = (w.robots[ej.index].position - pi).norm2() < r2sq;
+    });
+    return any;
+}
+
+// The visit words [first, last) of the first pass, for separate_marked_pairs(): bit p set when
+// entry_overlaps(p). Each word is written whole, so ranges of words can be marked on different
+// threads.
+inline void mark_overlapping(WorldState& w, std::size_t first, std::size_t last) {
+    const std::size_t n = w.contact_grid.size();
+    for (std::size_t word = first; word < last; ++word) {
+        std::uint64_t bits = 0;
+        const std::size_t end = std::min(n, word * 64 + 64);
+        for (std::size_t p = word * 64; p < end; ++p) bits |= static_cast<std::uint64_t>(entry_overlaps(w, p)) << (p & 63);
+        w.collision.visit[word] = bits;
+    }
+}
+inline std::size_t visit_words(const WorldState& w) { return w.collision.visit.size(); }
 
 // Translate body b back inside the arena walls if it is movable and crosses one. Returns how
 // far it moved (m; 0 when it did not).
@@ -198,8 +239,15 @@ inline double keep_moved_inside_walls(WorldState& w) {
     return moved;
 }
 
+// How resolve_collisions() makes its first pair pass: over every position (full), or over
+// those the caller marked with mark_overlapping() (every visit word) and those around the robots
+// it moves (marked: the same pushes in the same order, since a position whose robots stood still
+// and did not overlap at the start of the pass has nothing to push; the marking reads only, so
+// it can run on several threads).
+enum class FirstPass : std::uint8_t { full, marked };
+
 // Needs a current contact_grid.
-inline void resolve_collisions(WorldState& w) {
+inline void resolve_collisions(WorldState& w, FirstPass first = FirstPass::full) {
     w.collision.start_pass();  // the first pass: every robot may have moved (move_bodies)
     for (int it = 0; it < w.params.sim.collision_iterations; ++it) {
         // A pass is done when no pair overlapped and no body had to be moved back inside the
@@ -207,7 +255,7 @@ inline void resolve_collisions(WorldState& w) {
         // pair pass, and may land on a neighbour the pair pass did not see it touch.
         double worst = 0.0;
         if (it == 0) {
-            worst = separate_pairs(w);
+            worst = first == FirstPass::marked ? separate_marked_pairs(w) : separate_pairs(w);
             worst = std::max(worst, keep_inside_walls(w));
         } else {
             w.collision.start_pass();

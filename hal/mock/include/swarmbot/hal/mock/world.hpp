@@ -16,8 +16,9 @@
 //   4. the tick counter advances and toppling is evaluated (toppling.hpp), which changes no
 //      pose.
 // step() does not allocate and is deterministic bit for bit. With set_threads(n > 1) the parts
-// that touch each robot or body on its own (LEDs, motion, headings, LED positions) run on n
-// threads, the rest (grippers, grids, collisions, toppling) in index order on one; each_robot()
+// that touch each robot or body on its own (LEDs, motion, headings, LED positions, the search for
+// overlapping pairs) run on n threads, the rest (grippers, grids, collision pushes, toppling) in
+// index order on one; each_robot()
 // runs a controller's read/decide/write for every robot on the same threads. Results do not
 // depend on the thread count.
 //
@@ -109,7 +110,12 @@ public:
         for (int k = 0; k < w.params.sim.substeps; ++k) {
             in_parts(w.body_count, cheap, [&w, h](std::size_t b, std::size_t e) { move_bodies(w, h, b, e); });
             w.rebuild_contact_grid();
-            resolve_collisions(w);
+            if (pool_) {
+                in_parts(visit_words(w), cheap / 64, [&w](std::size_t b, std::size_t e) { mark_overlapping(w, b, e); });
+                resolve_collisions(w, FirstPass::marked);
+            } else {
+                resolve_collisions(w);
+            }
         }
         // The headings' unit vectors (WorldState::refresh_directions()) and every robot's pose
         // for the trajectory hash, which absorbs them later, in robot order (world_pose_hash.hpp).
