@@ -81,9 +81,17 @@ public:
         return cy(p.y) * nx_ + cx(p.x);
     }
 
-    // `entry(i)` gives item i's entry, for i in [0, n), n <= capacity.
-    template <class EntryOf>
-    void rebuild(std::size_t n, EntryOf&& entry) {
+    // Runs f(begin, end) over [0, n) in one piece (rebuild()'s default split).
+    struct InOnePiece {
+        template <class F>
+        void operator()(std::size_t n, F&& f) const { f(std::size_t{0}, n); }
+    };
+
+    // `entry(i)` gives item i's entry, for i in [0, n), n <= capacity. `split(m, f)` runs
+    // f(begin, end) over ranges that cover [0, m), possibly on several threads: the copies of
+    // the entries go through it (each writes its own items; entry() must be safe to call so).
+    template <class EntryOf, class Split = InOnePiece>
+    void rebuild(std::size_t n, EntryOf&& entry, Split&& split = Split{}) {
         bool starts_current = false;
         if (built_ && n == count_) {
             // Every item's new cell. start_[c] counts the items in cells below c, so an item
@@ -109,7 +117,9 @@ public:
             }
             if (!moved) {
                 // Same cells, same order: only the entries are fresh.
-                for (std::size_t i = 0; i < n; ++i) items_[slot_[i]] = entry(i);
+                split(n, [&](std::size_t b, std::size_t e) {
+                    for (std::size_t i = b; i < e; ++i) items_[slot_[i]] = entry(i);
+                });
                 return;
             }
             starts_current = budget > 0;
@@ -125,20 +135,17 @@ public:
             sort_full(n);
         }
         // order_[k] is the item in position k; start_[c] the first position of cell c or after.
-        if (starts_current) {
-            for (std::size_t k = 0; k < n; ++k) {
+        split(n, [&](std::size_t b, std::size_t e) {
+            for (std::size_t k = b; k < e; ++k) {
                 const std::uint32_t i = order_[k];
                 items_[k] = entry(i);
                 slot_[i] = static_cast<std::uint32_t>(k);
             }
-            return;
-        }
+        });
+        if (starts_current) return;
         std::size_t next_cell = 0;
         for (std::size_t k = 0; k < n; ++k) {
-            const std::uint32_t i = order_[k];
-            items_[k] = entry(i);
-            slot_[i] = static_cast<std::uint32_t>(k);
-            const std::size_t c = cell_of_[i];
+            const std::size_t c = cell_of_[order_[k]];
             if (c >= next_cell) {
                 std::fill(start_.begin() + static_cast<std::ptrdiff_t>(next_cell),
                           start_.begin() + static_cast<std::ptrdiff_t>(c + 1), static_cast<std::uint32_t>(k));

@@ -107,9 +107,10 @@ public:
         for (std::size_t i = 0; i < w.size(); ++i) regroup |= apply_gripper_command(w, i);
         if (regroup) rebuild_bodies(w);
         const double h = control_period / static_cast<double>(w.params.sim.substeps);
+        auto split = [this](std::size_t n, auto&& f) { in_parts(n, cheap, f); };  // grids' entry copies
         for (int k = 0; k < w.params.sim.substeps; ++k) {
             in_parts(w.body_count, cheap, [&w, h](std::size_t b, std::size_t e) { move_bodies(w, h, b, e); });
-            w.rebuild_contact_grid();
+            w.rebuild_contact_grid(split);
             if (pool_) {
                 in_parts(visit_words(w), cheap / 64, [&w](std::size_t b, std::size_t e) { mark_overlapping(w, b, e); });
                 resolve_collisions(w, FirstPass::marked);
@@ -131,7 +132,7 @@ public:
             }
         });
         w.pose_hash.pend_recorded();
-        w.sort_grid();
+        w.sort_grid(split);
         in_parts(w.size(), cheap, [&w](std::size_t b, std::size_t e) { w.place_leds(b, e); });
         ++w.tick;
         apply_toppling(w);

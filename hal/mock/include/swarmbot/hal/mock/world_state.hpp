@@ -139,8 +139,10 @@ struct WorldState {
     GridEntry contact_entry(std::size_t i) const {
         return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
     }
-    void rebuild_contact_grid() {
-        contact_grid.rebuild(robots.size(), [this](std::size_t i) { return contact_entry(i); });
+    // `split` as for SpatialGrid::rebuild (the entries' copies on several threads).
+    template <class Split = SpatialGrid::InOnePiece>
+    void rebuild_contact_grid(Split&& split = Split{}) {
+        contact_grid.rebuild(robots.size(), [this](std::size_t i) { return contact_entry(i); }, split);
     }
     // The same when only the `count` robots listed in `moved` have moved since the last rebuild.
     void refresh_contact_grid(const std::uint32_t* moved, std::size_t count) {
@@ -154,10 +156,11 @@ struct WorldState {
     }
     // rebuild_grid() in two parts: the entries in cell order, then the LED positions of entries
     // [begin, end) (each entry's own: ranges can be placed on different threads).
-    void sort_grid() {
+    template <class Split = SpatialGrid::InOnePiece>
+    void sort_grid(Split&& split = Split{}) {
         grid.rebuild(robots.size(), [this](std::size_t i) {
             return GridEntry{robots[i].position, robots[i].heading_dir, static_cast<std::uint32_t>(i), body_of[i]};
-        });
+        }, split);
         // Sized on the first rebuild, in World::create.
         if (led_positions.size() != robots.size()) led_positions.assign(robots.size(), {});
         grid_dirty = false;
