@@ -73,7 +73,7 @@ public:
     }
 
 private:
-    static constexpr int spins = 20000;  // about the time of a few robots' sensing
+    static constexpr int spins = 256;  // a few microseconds: a phase's parts usually end within them
 
     static void pause() {
 #if defined(__x86_64__) || defined(__i386__)
