@@ -45,3 +45,9 @@ set_tests_properties(bench_mock PROPERTIES LABELS bench)
 add_test(NAME bench_mock.pinned COMMAND bench_mock --cpu 0 --sizes 3,30 --robot-steps 3000)
 add_test(NAME bench_mock.bad_cpu COMMAND sh -c "$<TARGET_FILE:bench_mock> --cpu 4096; test $? -eq 2")
 set_tests_properties(bench_mock.pinned bench_mock.bad_cpu PROPERTIES LABELS unit)
+# The two-phase tick's flags: the run exits 1 if a thread count changes a hash; --threads 2
+# without --sensing previous_tick exits 2; --construction times World::create (each well under 1 s).
+add_test(NAME bench_mock.threads COMMAND bench_mock --sensing previous_tick --threads 1,2,8 --sizes 30,300 --robot-steps 3000)
+add_test(NAME bench_mock.threads_need_previous_tick COMMAND sh -c "$<TARGET_FILE:bench_mock> --threads 2; test $? -eq 2")
+add_test(NAME bench_mock.construction COMMAND bench_mock --construction --sizes 10,1000)
+set_tests_properties(bench_mock.threads bench_mock.threads_need_previous_tick bench_mock.construction PROPERTIES LABELS unit)
