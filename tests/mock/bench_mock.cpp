@@ -15,7 +15,9 @@
 // run to one logical CPU so that each CPU of a machine can be measured on its own.
 // --sensing previous_tick runs the two-phase tick (World::each_robot, then World::step) at each
 // --threads count and also prints wall-time robot-steps/s and the speed-up over the first count
-// (pinning with --cpu puts every thread on that one CPU: leave it out for more than one thread);
+// and the wall microseconds per robot-step of each phase, sense_us (World::each_robot) and step_us
+// (World::step), warm-up included (pinning with --cpu puts every thread on that one CPU: leave it
+// out for more than one thread);
 // it exits 1 if a thread count changes the trajectory hash or the sensed checksum.
 // --construction times World::create instead (CPU time, the least of 3 builds).
 
@@ -69,6 +71,7 @@ struct RunResult {
     double cpu_rate = -1.0;   // robot-steps per second of process CPU time; negative: no world
     double wall_rate = -1.0;  // robot-steps per second of wall time
     std::uint64_t hash = 0, sensed = 0;
+    double sense_us = 0.0, step_us = 0.0;  // two-phase: wall microseconds per robot-step in each phase (warm-up included)
 };
 
 // Folds what robot i sensed into `sensed` (FNV-1a steps) and `checksum`.
@@ -161,7 +164,10 @@ RunResult run_two_phase(std::size_t robots, std::uint64_t robot_steps, std::uint
         walk[i].reseed((seed * 7919u + 17u) ^ (0x9E3779B97F4A7C15ull * (i + 1)));
         cmd[i].leds.fill(static_cast<Colour>(1 + i % 3));
     }
+    double sensing = 0.0, stepping = 0.0;
+    std::uint64_t ticks_run = 0;
     RunResult r = timed(robots, robot_steps / robots + 1, [&] {
+        const double t0 = wall_seconds();
         w.each_robot([&](std::size_t i) {
             thread_local SensorSnapshot snap;
             w.hal(i).read(snap);
@@ -169,8 +175,15 @@ RunResult run_two_phase(std::size_t robots, std::uint64_t robot_steps, std::uint
             walk_command(snap, walk[i], cmd[i]);
             w.hal(i).write(cmd[i]);
         });
+        const double t1 = wall_seconds();
         w.step();
+        sensing += t1 - t0;
+        stepping += wall_seconds() - t1;
+        ++ticks_run;
     });
+    const double per = 1e6 / static_cast<double>(ticks_run * robots);
+    r.sense_us = sensing * per;
+    r.step_us = stepping * per;
     r.hash = w.trajectory_hash();
     double total = 0.0;
     for (std::size_t i = 0; i < robots; ++i) {
@@ -208,8 +221,8 @@ int run_threads(const bench_mock::Options& o, std::size_t n) {
         const RunResult r = run_two_phase(n, o.robot_steps, o.seed, o.threads[k], o.print_hash);
         if (r.cpu_rate < 0.0) return 1;
         if (k == 0) first = r;
-        std::printf("robots=%zu threads=%zu robot_steps_per_s=%.0f wall_robot_steps_per_s=%.0f speedup=%.2f", n, o.threads[k],
-                    r.cpu_rate, r.wall_rate, r.wall_rate / first.wall_rate);
+        std::printf("robots=%zu threads=%zu robot_steps_per_s=%.0f wall_robot_steps_per_s=%.0f speedup=%.2f sense_us=%.3f step_us=%.3f", n,
+                    o.threads[k], r.cpu_rate, r.wall_rate, r.wall_rate / first.wall_rate, r.sense_us, r.step_us);
         print_hashes(o.print_hash, r);
         std::fflush(stdout);
         if (r.hash != first.hash || r.sensed != first.sensed) {

@@ -15,7 +15,8 @@ const programs::Table& options_table() {
         t.program = "bench_mock";
         t.summary = "bench_mock: robot-steps per second of the kinematic mock, per swarm size";
         t.footer = "Prints: robots=N robot_steps_per_s=X per size (per second of CPU time, one core); with --threads\n"
-                   "also threads=T wall_robot_steps_per_s=W speedup=S (wall time, against the first thread count);\n"
+                   "also threads=T wall_robot_steps_per_s=W speedup=S (wall time, against the first thread count)\n"
+                   "sense_us=A step_us=B (wall microseconds per robot-step in World::each_robot and World::step);\n"
                    "with --construction robots=N construction_s=X us_per_robot=Y.\n"
                    "Worlds have about 4 robots per m^2; every robot reads all sensors each tick.";
         t.flags = {
