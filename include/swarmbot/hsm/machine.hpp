@@ -48,6 +48,9 @@
 //   runs only the Fault state's update.
 // - Observation (observer.hpp): the Observer parameter's hooks see every transition (start
 //   included), entry and exit; with the default no_observer none of that code exists.
+// - Every transition a state can request is compiled to its own sequence of exit and entry calls
+//   (one for each active leaf and declared target: path_of() evaluated at compile time), so that
+//   taking it walks no table; only the fault escape and its resume find their path at run time.
 // - Nothing allocates, throws, or uses RTTI or virtual dispatch.
 
 #include <array>
@@ -186,22 +189,27 @@ public:
     Machine() = default;
 
     // Enter the initial state (and its initial descendants).
-    void start(Context& ctx) { start_at(ctx, id_of<Initial>); }
+    void start(Context& ctx) { start_at<id_of<Initial>>(ctx); }
     // Test hook and configuration point: enter the machine directly in state S.
     template <class S>
     void start(Context& ctx) {
         static_assert(contains<S>, "hsm: start state is not a state of this machine");
-        start_at(ctx, id_of<S>);
+        start_at<id_of<S>>(ctx);
     }
 
     void update(Context& ctx) {
         if (active_ == no_state) return;
         if (in_fault_) {
             if constexpr (has_fault) update_one<id_of<Fault>>(ctx);
+            if (pending_ != no_state) settle(ctx, 0);
         } else {
-            visit(active_, [&]<std::size_t I>() { update_path<I>(ctx); });
+            visit(active_, [&]<std::size_t I>() {
+                if constexpr (is_leaf(I)) {
+                    update_path<I>(ctx);
+                    if (pending_ != no_state) settle_from<I>(ctx, 0);  // most updates request nothing
+                }
+            });
         }
-        if (pending_ != no_state) settle(ctx);  // most updates request nothing: no call for them
     }
 
     void enter_fault(Context& ctx) {
@@ -213,7 +221,7 @@ public:
             saved_ = active_;
             in_fault_ = true;
             go(ctx, id_of<Fault>);
-            settle(ctx);
+            if (pending_ != no_state) settle(ctx, 0);
         }
     }
 
@@ -224,7 +232,7 @@ public:
             StateId target = saved_;
             if constexpr (!std::is_same_v<Resume, history>) target = id_of<Resume>;
             go(ctx, target);
-            settle(ctx);
+            if (pending_ != no_state) settle(ctx, 0);
         }
     }
 
@@ -233,10 +241,8 @@ public:
     template <class S>
     bool is() const {
         static_assert(contains<S>, "hsm: is<S>() with a state that is not in this machine");
-        for (StateId s = active_; s != no_state; s = parent(s)) {
-            if (s == id_of<S>) return true;
-        }
-        return false;
+        // Pre-order ids: S's subtree is the ids [id, id + subtree_size); no_state lies beyond every one.
+        return static_cast<unsigned>(active_ - id_of<S>) < info::tables.subtree_size[id_of<S>];
     }
     StateId active() const { return active_; }
     const char* active_name() const { return active_ == no_state ? "(not started)" : names_[active_]; }
@@ -327,29 +333,27 @@ private:
         }
     }
 
-    void call_enter(Context& ctx, StateId id) {
+    template <std::size_t I>
+    void call_enter(Context& ctx) {
         if constexpr (observes_entries<Observer, Context>) {
-            if (observer_ != nullptr) observer_->on_enter(std::as_const(ctx), id);
+            if (observer_ != nullptr) observer_->on_enter(std::as_const(ctx), static_cast<StateId>(I));
         }
-        visit(id, [&]<std::size_t I>() {
-            using S = state_at<I>;
-            auto& s = std::get<I>(objects_);
-            if constexpr (requires(Control<Machine, S>& c) { s.enter(ctx, c); }) {
-                Control<Machine, S> ctl{*this};
-                s.enter(ctx, ctl);
-            } else if constexpr (requires { s.enter(ctx); }) {
-                s.enter(ctx);
-            }
-        });
+        using S = state_at<I>;
+        auto& s = std::get<I>(objects_);
+        if constexpr (requires(Control<Machine, S>& c) { s.enter(ctx, c); }) {
+            Control<Machine, S> ctl{*this};
+            s.enter(ctx, ctl);
+        } else if constexpr (requires { s.enter(ctx); }) {
+            s.enter(ctx);
+        }
     }
 
-    void call_exit(Context& ctx, StateId id) {
-        visit(id, [&]<std::size_t I>() {
-            auto& s = std::get<I>(objects_);
-            if constexpr (requires { s.exit(ctx); }) s.exit(ctx);
-        });
+    template <std::size_t I>
+    void call_exit(Context& ctx) {
+        auto& s = std::get<I>(objects_);
+        if constexpr (requires { s.exit(ctx); }) s.exit(ctx);
         if constexpr (observes_exits<Observer, Context>) {
-            if (observer_ != nullptr) observer_->on_exit(std::as_const(ctx), id);
+            if (observer_ != nullptr) observer_->on_exit(std::as_const(ctx), static_cast<StateId>(I));
         }
     }
 
@@ -359,64 +363,150 @@ private:
         }
     }
 
-    static bool is_ancestor_or_self(StateId ancestor, StateId s) {
+    static constexpr bool is_ancestor_or_self(StateId ancestor, StateId s) {
         for (; s != no_state; s = parent(s)) {
             if (s == ancestor) return true;
         }
         return false;
     }
 
-    void start_at(Context& ctx, StateId target) {
+    // What one transition from leaf `from` (no_state: start) to `target` exits and enters.
+    struct Path {
+        std::array<StateId, state_count> exits{};    // innermost first
+        std::size_t exit_count = 0;
+        std::array<StateId, state_count> entries{};  // outermost first, on through initial children
+        std::size_t entry_count = 0;
+        StateId leaf = no_state;                      // where it ends
+    };
+
+    // The semantics of a transition, in one place: exit up to the lowest common ancestor (and
+    // external: a target that is `from` or one of its ancestors is exited too), then enter down
+    // to the target and through initial children to a leaf. Evaluated at compile time for every
+    // transition a state can request; at run time only for the fault escape.
+    static constexpr Path path_of(StateId from, StateId target) {
+        Path p{};
+        StateId s = from;
+        while (s != no_state && (s == target || !is_ancestor_or_self(s, target))) {
+            p.exits[p.exit_count++] = s;
+            s = parent(s);
+        }
+        std::array<StateId, state_count> up{};
+        std::size_t n = 0;
+        for (StateId a = target; a != s; a = parent(a)) up[n++] = a;
+        while (n > 0) p.entries[p.entry_count++] = up[--n];
+        StateId leaf_id = target;
+        while (!is_leaf(leaf_id)) {
+            leaf_id = initial_child(leaf_id);
+            p.entries[p.entry_count++] = leaf_id;
+        }
+        p.leaf = leaf_id;
+        return p;
+    }
+
+    // The transition from leaf From to Target, its exits and entries unrolled.
+    template <StateId From, StateId Target>
+    void go(Context& ctx) {
+        static constexpr Path p = path_of(From, Target);
+        notify_transition(ctx, From, Target);
+        [&]<std::size_t... K>(std::index_sequence<K...>) {
+            (call_exit<p.exits[K]>(ctx), ...);
+        }(std::make_index_sequence<p.exit_count>{});
+        active_ = no_state;
+        [&]<std::size_t... K>(std::index_sequence<K...>) {
+            (call_enter<p.entries[K]>(ctx), ...);
+        }(std::make_index_sequence<p.entry_count>{});
+        active_ = p.leaf;
+    }
+
+    // The same transition from the active leaf, chosen at run time (the fault escape and resume).
+    void go(Context& ctx, StateId target) {
+        const Path p = path_of(active_, target);
+        notify_transition(ctx, active_, target);
+        for (std::size_t k = 0; k < p.exit_count; ++k) visit(p.exits[k], [&]<std::size_t I>() { call_exit<I>(ctx); });
+        active_ = no_state;
+        for (std::size_t k = 0; k < p.entry_count; ++k) visit(p.entries[k], [&]<std::size_t I>() { call_enter<I>(ctx); });
+        active_ = p.leaf;
+    }
+
+    template <StateId Target>
+    void start_at(Context& ctx) {
         active_ = no_state;
         in_fault_ = false;
         overflowed_ = false;
         pending_ = no_state;
-        notify_transition(ctx, no_state, target);
-        enter_down(ctx, no_state, target);
-        settle(ctx);
+        go<no_state, Target>(ctx);
+        if (pending_ != no_state) settle_from<leaf_of(Target)>(ctx, 0);
     }
 
-    // Enter every state strictly below `from` on the way to `target`, then the initial chain.
-    void enter_down(Context& ctx, StateId from, StateId target) {
-        std::array<StateId, state_count> path{};
-        std::size_t n = 0;
-        for (StateId s = target; s != from; s = parent(s)) path[n++] = s;
-        StateId leaf_id = target;
-        while (n > 0) call_enter(ctx, path[--n]);
-        while (!is_leaf(leaf_id)) {
-            leaf_id = initial_child(leaf_id);
-            call_enter(ctx, leaf_id);
+    // Every target that a state on leaf L's path (L and its ancestors) declares, each once: what
+    // an update or an entry action can request while L is the active leaf.
+    struct Targets {
+        std::array<StateId, state_count> ids{};
+        std::size_t count = 0;
+    };
+    template <class... Ts>
+    static constexpr void mark_declared(std::array<bool, state_count>& row, type_list<Ts...>) {
+        (
+            [&] {
+                if constexpr (contains<Ts>) row[id_of<Ts>] = true;
+            }(),
+            ...);
+    }
+    // declares_[s][t]: state s declares a transition to t.
+    static constexpr std::array<std::array<bool, state_count>, state_count> declares_ =
+        []<std::size_t... I>(std::index_sequence<I...>) {
+            std::array<std::array<bool, state_count>, state_count> d{};
+            (mark_declared(d[I], declared_targets_t<state_at<I>>{}), ...);
+            return d;
+        }(std::make_index_sequence<state_count>{});
+    static constexpr Targets targets_from(StateId leaf_id) {
+        Targets t{};
+        for (std::size_t to = 0; to < state_count; ++to) {
+            bool declared = false;
+            for (StateId s = leaf_id; s != no_state; s = parent(s)) declared = declared || declares_[s][to];
+            if (declared) t.ids[t.count++] = static_cast<StateId>(to);
         }
-        active_ = leaf_id;
+        return t;
     }
 
-    // One transition from the active leaf to `target`.
-    void go(Context& ctx, StateId target) {
-        notify_transition(ctx, active_, target);
-        // Exit up to the lowest common ancestor; external semantics: if target is the active
-        // leaf or one of its ancestors, it is exited too.
-        StateId s = active_;
-        while (s != no_state && (s == target || !is_ancestor_or_self(s, target))) {
-            call_exit(ctx, s);
-            s = parent(s);
-        }
-        active_ = no_state;
-        enter_down(ctx, s, target);
-    }
-
-    // Take pending transitions (requested in update or in entry actions), bounded.
-    void settle(Context& ctx) {
-        std::size_t chain = 0;
-        while (pending_ != no_state) {
-            if (chain++ == max_transition_chain) {
-                pending_ = no_state;
-                overflowed_ = true;
-                return;
-            }
-            StateId target = pending_;
+    // Take the pending transition and those its entry actions request, leaf L being active and
+    // `chain` transitions taken so far; each request's path was fixed at compile time. Inlined
+    // where an update requests; the rare chains that entry actions request continue out of line.
+    template <StateId L>
+    [[gnu::always_inline]] inline void settle_from(Context& ctx, std::size_t chain) {
+        if (chain == max_transition_chain) {
             pending_ = no_state;
-            go(ctx, target);
+            overflowed_ = true;
+            return;
         }
+        const StateId target = pending_;
+        pending_ = no_state;
+        static constexpr Targets t = targets_from(L);
+        const bool taken = [&]<std::size_t... K>(std::index_sequence<K...>) {
+            return ((target == t.ids[K] ? (take<L, t.ids[K]>(ctx, chain + 1), true) : false) || ...);
+        }(std::make_index_sequence<t.count>{});
+        if (!taken) {  // only a request made while in fault from a state off L's path
+            go(ctx, target);
+            if (pending_ != no_state) settle(ctx, chain + 1);
+        }
+    }
+
+    template <StateId L, StateId Target>
+    [[gnu::always_inline]] inline void take(Context& ctx, std::size_t chain) {
+        go<L, Target>(ctx);
+        if (pending_ != no_state) continue_from<leaf_of(Target)>(ctx, chain);
+    }
+
+    template <StateId L>
+    [[gnu::noinline]] void continue_from(Context& ctx, std::size_t chain) {
+        settle_from<L>(ctx, chain);
+    }
+
+    // settle_from() for the active leaf, chosen at run time (after the fault escape and resume).
+    void settle(Context& ctx, std::size_t chain) {
+        visit(active_, [&]<std::size_t I>() {
+            if constexpr (is_leaf(I)) settle_from<I>(ctx, chain);
+        });
     }
 
     as_tuple_t<states> objects_{};

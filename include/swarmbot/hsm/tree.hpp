@@ -9,8 +9,8 @@
 //           hsm::leaf<Cruising>>>;
 //
 // The tree is flattened depth-first (pre-order) into state ids 0..N-1, with constexpr tables
-// of each state's parent, initial child and depth, so that the engine never searches at run
-// time for anything the compiler already knows.
+// of each state's parent, initial child, depth and subtree size (pre-order keeps a subtree's ids
+// contiguous), so that the engine never searches at run time for anything the compiler already knows.
 
 #include <array>
 #include <cstddef>
@@ -85,6 +85,7 @@ struct tree_info<tree<Nodes...>> {
         std::array<StateId, size> parent{};
         std::array<StateId, size> initial_child{};
         std::array<std::uint8_t, size> depth{};
+        std::array<StateId, size> subtree_size{};  // the state and its descendants: ids [s, s + size)
     };
     static constexpr Tables make_tables() {
         Tables t{};
@@ -92,6 +93,11 @@ struct tree_info<tree<Nodes...>> {
         ((detail::node_info<Nodes>::fill(t.parent, t.initial_child, t.depth, next, no_state, 0),
           next += detail::node_info<Nodes>::size),
          ...);
+        for (std::size_t s = 0; s < size; ++s) {
+            std::size_t end = s + 1;
+            while (end < size && t.depth[end] > t.depth[s]) ++end;
+            t.subtree_size[s] = static_cast<StateId>(end - s);
+        }
         return t;
     }
     static constexpr Tables tables = make_tables();
