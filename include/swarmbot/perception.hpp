@@ -127,8 +127,11 @@ struct CameraTally {
     const Eigen::Vector3f a = s.accelerometer;
     const float norm = a.norm();
     if (std::isfinite(norm) && norm > 1e-3f) {
-        const float horizontal = std::hypot(a.x(), a.y());
-        p.inclination = std::atan2(horizontal, a.z());
+        // A level reading (no horizontal part, z up) needs no library call: hypot(0, 0) and
+        // atan2(+0, z > 0) are +0 exactly (C's Annex F).
+        const bool level = a.x() == 0.0f && a.y() == 0.0f && a.z() > 0.0f;
+        const float horizontal = level ? 0.0f : std::hypot(a.x(), a.y());
+        p.inclination = level ? 0.0f : std::atan2(horizontal, a.z());
         p.uphill_bearing = horizontal > 1e-6f ? std::atan2(a.y(), a.x()) : 0.0f;
     }
     p.topple_danger = p.inclination > params.topple_danger_inclination;
@@ -137,9 +140,16 @@ struct CameraTally {
 
 // Proximity: each sensor normalised, over the threshold or not, and the obstacle's bearing.
 [[gnu::always_inline]] inline void perceive_proximity(const SensorSnapshot& s, const Parameters& params, Percepts& p) {
+    // A sensor reading 0 needs nothing written: Percepts{} holds its 0 (0 / proximity_raw_max) and,
+    // for a threshold of at least 0, its "not over". Most read 0 (nothing within range).
+    const bool zero_is_clear = params.obstacle_threshold_raw >= 0;
+    std::uint16_t any_reading = 0;
+    for (const std::uint16_t raw : s.proximity) any_reading |= raw;
+    if (any_reading == 0 && zero_is_clear) return;
     float ox = 0.0f, oy = 0.0f;
     for (std::size_t i = 0; i < proximity_sensor_count; ++i) {
         const std::uint16_t raw = s.proximity[i];
+        if (raw == 0 && zero_is_clear) continue;
         p.proximity[i] = proximity_normalised(raw);
         p.proximity_over[i] = raw > params.obstacle_threshold_raw;
         if (p.proximity_over[i]) {
