@@ -86,8 +86,10 @@ private:
     float sink_ = 0.0f;
 };
 
+// Never inlined into main, so that every strategy's loop is compiled alike (inlined, one of them
+// measured about 130 instructions a tick more: docs/performance.md).
 template <class S>
-int run(const char* controller_name, unsigned long long ticks, bool require_zero) {
+[[gnu::noinline]] int run(const char* controller_name, unsigned long long ticks, bool require_zero) {
     SyntheticHal hal;
     Controller<S, SyntheticHal, BenchObserver> controller(hal, 42);
     [[maybe_unused]] BenchObserver observer;

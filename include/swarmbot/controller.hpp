@@ -13,6 +13,8 @@
 // the ControlContext (its `tick` is the controller's tick); attach one with set_observer().
 
 #include <cstdint>
+#include <new>
+#include <type_traits>
 
 #include "swarmbot/hal.hpp"
 #include "swarmbot/parameter_table.hpp"
@@ -71,7 +73,8 @@ public:
             ++tick_;
             return read_status.is_fault() ? read_status : HalStatus::failed(HalError::stale_data, stale_device_);
         }
-        percepts_ = perceive(snapshot_, params_);
+        // Constructed in place from perceive()'s result, which an assignment would copy.
+        ::new (static_cast<void*>(&percepts_)) Percepts(perceive(snapshot_, params_));
         if (estimates_noise<Strategy>(params_.refinements)) memory_.accelerometer_noise.observe(percepts_, params_);
         if (machine_.in_fault()) machine_.clear_fault(c);
         machine_.update(c);
@@ -120,6 +123,8 @@ private:
         }
         return true;
     }
+
+    static_assert(std::is_trivially_destructible_v<Percepts>, "tick() constructs percepts_ anew in place");
 
     HAL& hal_;
     Parameters params_;
