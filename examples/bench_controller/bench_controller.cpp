@@ -86,8 +86,8 @@ private:
     float sink_ = 0.0f;
 };
 
-// Never inlined into main, so that every strategy's loop is compiled alike (inlined, one of them
-// measured about 130 instructions a tick more: docs/performance.md).
+// Never inlined into main, so that every strategy's loop is compiled alike (the compiler inlined
+// some and not others, which moved their counts: docs/performance.md).
 template <class S>
 [[gnu::noinline]] int run(const char* controller_name, unsigned long long ticks, bool require_zero) {
     SyntheticHal hal;
