@@ -86,8 +86,10 @@ private:
     float sink_ = 0.0f;
 };
 
+// Never inlined into main, so that every strategy's loop is compiled alike (the compiler inlined
+// some and not others, which moved their counts: docs/performance.md).
 template <class S>
-int run(const char* controller_name, unsigned long long ticks, bool require_zero) {
+[[gnu::noinline]] int run(const char* controller_name, unsigned long long ticks, bool require_zero) {
     SyntheticHal hal;
     Controller<S, SyntheticHal, BenchObserver> controller(hal, 42);
     [[maybe_unused]] BenchObserver observer;
