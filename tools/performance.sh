@@ -36,11 +36,11 @@ if has controller; then
 fi
 
 if has engine; then
-  echo "## Engine against the hand-written switch, instructions per update (difference of 10^5 and 10^6 updates)"
+  echo "## Engine against the hand-written switch, instructions per update (difference of 10^6 and 2x10^6 updates)"
   for m in switch hsm; do
-    a=$(instructions "$bin/bench_hsm" --only "$m" --updates 100000 --repeat 1)
-    b=$(instructions "$bin/bench_hsm" --only "$m" --updates 1000000 --repeat 1)
-    echo "machine=$m instructions_per_update=$(/usr/bin/python3 -c "print(f'{($b - $a) / 900000:.2f}')")"
+    a=$(instructions "$bin/bench_hsm" --only "$m" --updates 1000000 --repeat 1)
+    b=$(instructions "$bin/bench_hsm" --only "$m" --updates 2000000 --repeat 1)
+    echo "machine=$m instructions_per_update=$(/usr/bin/python3 -c "print(f'{($b - $a) / 1000000:.2f}')")"
     eval "per_$m=\$(( b - a ))"
   done
   echo "engine/switch=$(/usr/bin/python3 -c "print(f'{$per_hsm / $per_switch:.3f}')")"
