@@ -147,11 +147,12 @@ RunResult run_same_tick(std::size_t robots, std::uint64_t robot_steps, std::uint
 // sim.sensing previous_tick, the two-phase tick: every robot reads, decides and writes through
 // World::each_robot (on `threads` threads), each with its own random walk and sensed chain,
 // combined in robot order at the end; then the world steps.
-RunResult run_two_phase(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, std::size_t threads, bool sense) {
+RunResult run_two_phase(std::size_t robots, std::uint64_t robot_steps, std::uint64_t seed, std::size_t threads, std::size_t min_part,
+                        bool sense) {
     WorldResult made = make_world(robots, seed, true);
     if (!made.ok()) return {};
     World w = std::move(made).world();
-    if (HookResult t = w.set_threads(threads); t.failed()) {
+    if (HookResult t = w.set_threads(threads, min_part); t.failed()) {
         std::fprintf(stderr, "bench_mock: %s: %s\n", t.error().parameter, t.error().reason);
         return {};
     }
@@ -218,7 +219,7 @@ void print_hashes(bool print_hash, const RunResult& r) {
 int run_threads(const bench_mock::Options& o, std::size_t n) {
     RunResult first;
     for (std::size_t k = 0; k < o.threads.size(); ++k) {
-        const RunResult r = run_two_phase(n, o.robot_steps, o.seed, o.threads[k], o.print_hash);
+        const RunResult r = run_two_phase(n, o.robot_steps, o.seed, o.threads[k], o.min_part.value_or(World::default_min_part), o.print_hash);
         if (r.cpu_rate < 0.0) return 1;
         if (k == 0) first = r;
         std::printf("robots=%zu threads=%zu robot_steps_per_s=%.0f wall_robot_steps_per_s=%.0f speedup=%.2f sense_us=%.3f step_us=%.3f", n,

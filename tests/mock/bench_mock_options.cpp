@@ -37,6 +37,10 @@ const programs::Table& options_table() {
              "default 1",
              programs::comma_list("comma-separated integers in [1, 64]",
                                   [](std::string_view s) { return programs::whole_integer(s, 64).value_or(0) >= 1; })},
+            {"--min-part", "N",
+             "with --threads: the fewest robots or bodies a thread takes in a step's per-robot loops "
+             "(World::set_threads); default World::default_min_part",
+             programs::integer_in(1, 100000000)},
             {"--construction", "", "only time World::create at each size (default sizes 1000,10000,100000)",
              programs::no_value("no value")},
         };
@@ -62,6 +66,7 @@ ParseResult parse_options(int argc, const char* const* argv) {
             for (const std::string& n : programs::comma_items(v.text("--threads")))
                 o.threads.push_back(static_cast<std::size_t>(programs::whole_integer(n, 64).value_or(1)));
         }
+        if (v.given("--min-part")) o.min_part = static_cast<std::size_t>(v.integer("--min-part", 1));
         o.construction = v.given("--construction");
         if (o.construction && !v.given("--sizes")) o.sizes = {1000, 10000, 100000};
         for (std::size_t n : o.threads)

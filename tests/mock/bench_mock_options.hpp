@@ -20,6 +20,7 @@ struct Options {
     bool previous_tick = false;  // --sensing previous_tick: the two-phase tick
     std::vector<std::size_t> threads{1};  // --threads: thread counts, each size run at each
     bool construction = false;  // --construction: time World::create only
+    std::optional<std::size_t> min_part;  // --min-part: World::set_threads' fewest items per thread
 };
 
 using ParseResult = swarmbot::programs::ParseResult<Options>;  // options, or help (exit 0), or error (exit 2)

@@ -70,7 +70,7 @@ Outcome run(SensingModel model, std::size_t threads, Order order, int ticks = 60
     p.sim.sensing = model;
     p.seed = 11;
     World w = make_world(p);
-    REQUIRE(w.set_threads(threads).ok());
+    REQUIRE(w.set_threads(threads, 1).ok());  // every loop split: every parallel path runs
     std::vector<Random> rng;
     for (std::size_t i = 0; i < w.robot_count(); ++i) rng.emplace_back(1000 + i);
     std::vector<std::uint64_t> sensed(w.robot_count(), 0);
@@ -112,7 +112,7 @@ TEST_CASE("same_tick: a camera sees LEDs written earlier in the same tick", "[mo
     CHECK(s.camera.blobs[0].colour == Colour::red);
 }
 
-TEST_CASE("set_threads: more than one thread needs previous_tick, and the count is bounded", "[mock][two_phase]") {
+TEST_CASE("set_threads: more than one thread needs previous_tick, and the count and the part size are bounded", "[mock][two_phase]") {
     World same = make_world(bare_params(4));
     CHECK(same.set_threads(1).ok());
     const HookResult two = same.set_threads(2);
@@ -124,6 +124,9 @@ TEST_CASE("set_threads: more than one thread needs previous_tick, and the count 
     World prev = make_world(p);
     CHECK(prev.set_threads(0).failed());
     CHECK(prev.set_threads(WorkerPool::max_threads + 1).failed());
+    const HookResult no_part = prev.set_threads(2, 0);
+    REQUIRE(no_part.failed());
+    CHECK(std::string(no_part.error().parameter) == "min_part");
     REQUIRE(prev.set_threads(8).ok());
     CHECK(prev.threads() == 8);
     REQUIRE(prev.set_threads(1).ok());

@@ -26,6 +26,7 @@
 // the arena spans [0, arena_length] x [0, arena_width].
 
 #include <cmath>
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -107,12 +108,12 @@ public:
         for (std::size_t i = 0; i < w.size(); ++i) regroup |= apply_gripper_command(w, i);
         if (regroup) rebuild_bodies(w);
         const double h = control_period / static_cast<double>(w.params.sim.substeps);
-        auto split = [this](std::size_t n, auto&& f) { in_parts(n, cheap, f); };  // grids' entry copies
+        auto split = [this](std::size_t n, auto&& f) { in_parts(n, min_part_, f); };  // grids' entry copies
         for (int k = 0; k < w.params.sim.substeps; ++k) {
-            in_parts(w.body_count, cheap, [&w, h](std::size_t b, std::size_t e) { move_bodies(w, h, b, e); });
+            in_parts(w.body_count, min_part_, [&w, h](std::size_t b, std::size_t e) { move_bodies(w, h, b, e); });
             w.rebuild_contact_grid(split);
             if (pool_) {
-                in_parts(visit_words(w), cheap / 64, [&w](std::size_t b, std::size_t e) { mark_overlapping(w, b, e); });
+                in_parts(visit_words(w), std::max<std::size_t>(1, min_part_ / 64), [&w](std::size_t b, std::size_t e) { mark_overlapping(w, b, e); });
                 resolve_collisions(w, FirstPass::marked);
             } else {
                 resolve_collisions(w);
@@ -123,7 +124,7 @@ public:
         // Poses are not changed by the grid rebuild or toppling, so they are taken before them.
         w.pose_hash.absorb_all();  // what the previous step left, before this step's
         const bool show = w.params.sim.sensing == SensingModel::previous_tick;
-        in_parts(w.size(), cheap, [&w, show](std::size_t b, std::size_t e) {
+        in_parts(w.size(), min_part_, [&w, show](std::size_t b, std::size_t e) {
             if (show) w.show_leds(b, e);  // what cameras see until the next step
             for (std::size_t i = b; i < e; ++i) {
                 RobotState& r = w.robots[i];
@@ -133,7 +134,7 @@ public:
         });
         w.pose_hash.pend_recorded();
         w.sort_grid(split);
-        in_parts(w.size(), cheap, [&w](std::size_t b, std::size_t e) { w.place_leds(b, e); });
+        in_parts(w.size(), min_part_, [&w](std::size_t b, std::size_t e) { w.place_leds(b, e); });
         ++w.tick;
         apply_toppling(w);
     }
@@ -142,10 +143,16 @@ public:
     // More than one needs sim.sensing previous_tick. Results are the same bit for bit for every
     // count: the parts that run in parallel each write only their own robots or bodies, and
     // everything that depends on order (grippers, collisions, the hash) stays serial.
-    HookResult set_threads(std::size_t threads) {
+    // `min_part`: the fewest robots or bodies a thread takes in step()'s per-robot loops (below
+    // that a loop stays on one thread, where a hand-off would cost more than it saves); 1 splits
+    // every loop (the tests use it to run every parallel path on a small world).
+    static constexpr std::size_t default_min_part = 2048;  // docs/mock.md: measured with bench_mock --min-part
+    HookResult set_threads(std::size_t threads, std::size_t min_part = default_min_part) {
         if (threads < 1 || threads > WorkerPool::max_threads) return WorldError{"threads", "must be in [1, 64]"};
+        if (min_part < 1) return WorldError{"min_part", "must be at least 1"};
         if (threads > 1 && s_->params.sim.sensing != SensingModel::previous_tick)
             return WorldError{"threads", "more than one thread needs sim.sensing previous_tick (1)"};
+        min_part_ = min_part;
         pool_.reset();
         if (threads > 1) pool_ = std::make_unique<WorkerPool>(threads);
         return {};
@@ -324,7 +331,7 @@ private:
         if (pool_) pool_->for_ranges(n, f, min_per_thread);
         else f(std::size_t{0}, n);
     }
-    static constexpr std::size_t cheap = 512;  // items per thread below which a cheap loop stays on one
+    std::size_t min_part_ = default_min_part;  // set_threads()
 
     std::unique_ptr<WorldState> s_;  // on the heap: MockHALs keep a stable pointer across moves
     std::vector<MockHAL> hals_;
