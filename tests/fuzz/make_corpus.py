@@ -69,6 +69,7 @@ def cli_seeds():
         "bench_controller": ["@bench_controller", "--strategy", "coordination", "--controller", "study", "--ticks", "9",
                              "--require-zero-allocations"],
         "bench_mock": ["@bench_mock", "--sizes", "3,30", "--robot-steps", "100", "--cpu", "0", "--print-hash"],
+        "bench_mock_two_phase": ["@bench_mock", "--sensing", "previous_tick", "--threads", "1,2", "--min-part", "64", "--construction"],
         "bench_model_parameter": ["@bench_model_parameter", "--parameter", "gripper_jaw_speed", "--values", "10,0.7",
                                   "--jobs", "2"],
         "bench_can": ["@bench_can", "--ticks", "20000"],
