@@ -21,6 +21,9 @@ struct AssemblyMemory {
     // self_assemble_give_up: set when Self Assemble gave up and this s-bot waits as a seed would;
     // cleared when it becomes a seed. It does not go back to Aggregate from Wait (lone_seed_rejoins).
     bool gave_up_assembly = false;
+    // branch_release_once: set when Wait let go of a branch grip; from then on this s-bot keeps
+    // whatever it grips (branch_release and branch_avoidance no longer apply to it).
+    bool released_branch = false;
     // Who has gripped this one since it last became a seed or assembled (linear_invitation,
     // branch_release). Reset by Assembly Seed and Self Assemble on entry.
     behaviours::GripInvitation invitation{};
@@ -79,6 +82,11 @@ template <class X>
 float uphill_bearing(const ControlContext& c) {
     if (uses<X>(c, Refinement::noise_aware_danger)) return c.memory.accelerometer_noise.uphill_bearing(c.percepts, c.params);
     return c.percepts.uphill_bearing;
+}
+// branch_release_once: this s-bot already let go of a branch once, so it keeps its next grip.
+template <class X>
+bool released_once(const ControlContext& c) {
+    return uses<X>(c, Refinement::branch_release_once) && c.memory.assembly.released_branch;
 }
 template <class X>
 bool on_slope(const ControlContext& c) {

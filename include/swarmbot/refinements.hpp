@@ -44,8 +44,10 @@ enum class Refinement : std::uint8_t {
     signal_timeout,
     lonely_seed,
     blocked_approach,
+    front_go_signal,
+    branch_release_once,
 };
-inline constexpr std::size_t refinement_count = 29;
+inline constexpr std::size_t refinement_count = 31;
 
 // A set of refinements (a bit per Refinement).
 class Refinements {
@@ -164,6 +166,10 @@ inline constexpr std::array<RefinementInfo, refinement_count> refinement_table{{
      "an s-bot in Aggregate that has seen neither red nor green for lonely_aggregate_time becomes a seed (then, nobody gripping it, it drives to the light alone)"},
     {Refinement::blocked_approach, "blocked_approach", "Aggregate", for_self_assembly, "blocked_approach_time",
      "an s-bot in Aggregate that approaches red far with an obstacle in its way for blocked_approach_time goes on to Self Assemble"},
+    {Refinement::front_go_signal, "front_go_signal", "Responsive Phototaxis (follower), Anti Phototaxis (follower), Rotate (follower)",
+     for_coordination, "", "near_go_signal's and follower_goes_on_blue's blue is blue on the s-bot the follower grips"},
+    {Refinement::branch_release_once, "branch_release_once", "Wait, Self Assemble", for_coordination, "",
+     "an s-bot that let go of a branch once (branch_release) keeps its next grip wherever it is: branch_release and branch_avoidance no longer apply to it"},
 }};
 
 constexpr const RefinementInfo& refinement_info(Refinement r) { return refinement_table[static_cast<std::size_t>(r)]; }
@@ -198,7 +204,7 @@ constexpr bool refinement_table_in_order() {
 }
 }  // namespace detail
 static_assert(detail::refinement_table_in_order(), "refinement_table must list the refinements in enum order");
-static_assert(static_cast<std::size_t>(Refinement::blocked_approach) + 1 == refinement_count);
+static_assert(static_cast<std::size_t>(Refinement::branch_release_once) + 1 == refinement_count);
 
 // Whether strategy configuration X runs refinement r with parameters of set `on`: X honours it
 // (X::refinements; empty for the study family, so the check folds away there) and it is on.

@@ -124,6 +124,8 @@ std::vector<Exercise> exercises() {
             case Refinement::lonely_seed: e.strategy = StrategyId::preemptive, e.scenario = alone; break;
             case Refinement::blocked_approach: e.scenario = crowd; break;
             case Refinement::lone_seed_rejoins: e.scenario = six; break;  // competing_seed_window leaves few lone seeds in 3
+            case Refinement::front_go_signal:      // release requests beside a chain are rare in 3
+            case Refinement::branch_release_once: e.scenario = six; break;
             default: break;
         }
         out.push_back(e);

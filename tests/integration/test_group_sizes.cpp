@@ -233,8 +233,8 @@ TEST_CASE("groups of 4 and 6 on a 30 deg hill: the refined controller's rates, 2
         double held_out;  // success rate on the held-out seeds
     };
     const Cell cells[] = {
-        {StrategyId::coordination, 4, 0.0, 0.865}, {StrategyId::coordination, 4, 60.0, 0.825},
-        {StrategyId::coordination, 6, 0.0, 0.635}, {StrategyId::coordination, 6, 60.0, 0.420},
+        {StrategyId::coordination, 4, 0.0, 0.855}, {StrategyId::coordination, 4, 60.0, 0.825},
+        {StrategyId::coordination, 6, 0.0, 0.685}, {StrategyId::coordination, 6, 60.0, 0.420},
         {StrategyId::basic, 4, 0.0, 0.845},        {StrategyId::basic, 6, 60.0, 0.850},
     };
     constexpr std::size_t trials = 200;

@@ -368,6 +368,24 @@ TEST_CASE("Follower Anti Phototaxis: the gripped s-bot's blue wins -> Connected 
     CHECK(h.in<ConnectedPhototaxis<C, FollowerRole>>());
 }
 
+TEST_CASE("front_go_signal: a follower goes on only for blue on the s-bot it grips, not for blue beside it") {
+    for (const bool front_only : {true, false}) {
+        INFO("front_go_signal " << front_only);
+        StateHarness<C> h;
+        if (!front_only) h.params.refinements = Refinements::all().without(Refinement::front_go_signal);
+        h.start_in<FollowerResponsive>();
+        h.percepts = light_ahead();
+        gripped_shows(h.percepts, Colour::red, Colour::red);
+        see(h.percepts.blue, 2.0f, 0.1f);  // a release request beside the chain, within neighbour_range
+        h.step();
+        CHECK(h.in<FollowerResponsive>() == front_only);
+        if (!front_only) continue;
+        gripped_shows(h.percepts, Colour::blue, Colour::blue);  // the s-bot it grips went on
+        h.step();
+        CHECK(h.in<ConnectedPhototaxis<C, FollowerRole>>());
+    }
+}
+
 TEST_CASE("Follower Rotate: red left + green right -> clockwise (move left), red right + green left -> anti-clockwise (move right)") {
     StateHarness<C> h;
     h.start_in<FollowerRotate<C>>();
@@ -535,6 +553,36 @@ void seed_gripped_at(StateHarness<C>& h, float first_deg) {
     h.step();
 }
 }  // namespace
+
+TEST_CASE("branch_release_once: an s-bot that let go of a branch once keeps its next grip, beside red or not") {
+    StateHarness<C> h;
+    h.start_in<Wait<C>>();
+    h.percepts = light_ahead();
+    h.percepts.gripper.connected = true;
+    h.percepts.green.seen = true;
+    h.percepts.gripped_ring_shared_left = true;
+    h.step(2);
+    REQUIRE(h.in<SelfAssemble<C>>());
+    CHECK(h.memory.assembly.released_branch);
+    // It grips again, on a ring another gripper shares: it stays in Wait this time.
+    h.start_in<Wait<C>>();
+    h.step(10);
+    CHECK(h.in<Wait<C>>());
+    // Without the refinement the same s-bot lets go again.
+    h.params.refinements = Refinements::all().without(Refinement::branch_release_once);
+    h.step(2);
+    CHECK(h.in<SelfAssemble<C>>());
+}
+
+TEST_CASE("branch_release_once: the release is remembered only with the refinement on") {
+    StateHarness<C> h;
+    h.start_in<SelfAssemble<C>>();
+    CHECK_FALSE(released_once<C>(h.context()));
+    h.memory.assembly.released_branch = true;
+    CHECK(released_once<C>(h.context()));
+    h.params.refinements = Refinements::all().without(Refinement::branch_release_once);
+    CHECK_FALSE(released_once<C>(h.context()));
+}
 
 TEST_CASE("Linear morphology: a seed gripped from two sides asks the anti-clockwise gripper to let go, for a while") {
     StateHarness<C> h;

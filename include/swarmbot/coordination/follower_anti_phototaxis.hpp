@@ -36,7 +36,7 @@ struct FollowerAntiPhototaxis {
         const Parameters& prm = c.params;
         behaviours::set_leds(c.command, Colour::green);
         if constexpr (X::refinements.has(Refinement::follower_goes_on_blue)) {
-            if (uses<X>(c, Refinement::follower_goes_on_blue) && coordination::go_signalled(p, prm)) {
+            if (uses<X>(c, Refinement::follower_goes_on_blue) && coordination::go_signalled<X>(c)) {
                 hsm::transit<ConnectedPhototaxis<X, FollowerRole>>(ctl);
                 return;
             }

@@ -34,7 +34,7 @@ struct FollowerResponsivePhototaxis {
         behaviours::set_leds(c.command, Colour::red);
         c.command.gripper = GripperCommand::hold;
         const bool go_first = uses<X>(c, Refinement::near_go_signal);
-        if (go_first && coordination::go_signalled(p, c.params)) {
+        if (go_first && coordination::go_signalled<X>(c)) {
             hsm::transit<ConnectedPhototaxis<X, FollowerRole>>(ctl);
             return;
         }

@@ -43,7 +43,7 @@ struct FollowerRotate {
         const Percepts& p = c.percepts;
         const Parameters& prm = c.params;
         if constexpr (X::refinements.has(Refinement::follower_goes_on_blue)) {
-            if (uses<X>(c, Refinement::follower_goes_on_blue) && coordination::go_signalled(p, prm)) {
+            if (uses<X>(c, Refinement::follower_goes_on_blue) && coordination::go_signalled<X>(c)) {
                 hsm::transit<ConnectedPhototaxis<X, FollowerRole>>(ctl);
                 return;
             }

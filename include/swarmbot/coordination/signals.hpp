@@ -47,8 +47,12 @@ bool perceives_retreat(const ControlContext& c) {
 
 // Blue near (near_go_signal, follower_goes_on_blue): the lead has gone on to Connected
 // Phototaxis, and a member of its swarm-bot shows it.
-inline bool go_signalled(const Percepts& p, const Parameters& prm) {
-    return p.blue.seen && p.blue.distance < prm.neighbour_range;
+// front_go_signal: only blue on the s-bot this follower grips (Percepts' gripped region:
+// followers mimic the s-bot they grip), so a release request's blue beside the chain is no go.
+template <class X>
+bool go_signalled(const ControlContext& c) {
+    if (uses<X>(c, Refinement::front_go_signal)) return c.percepts.blue.gripped_seen;
+    return c.percepts.blue.seen && c.percepts.blue.distance < c.params.neighbour_range;
 }
 
 // What a follower reads from the gripped s-bot's LEDs in Rotate.

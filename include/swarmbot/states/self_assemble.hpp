@@ -89,7 +89,7 @@ struct SelfAssemble {
         const PerceptronOutput out = evaluate(active_weights(c), perceptron_input(p));
         ticks_since_red_beside = p.red_beside ? 0 : ticks_since_red_beside + 1;
         const bool branch =
-            uses<X>(c, Refinement::branch_avoidance) && ticks_since_red_beside < prm.branch_memory_ticks;
+            uses<X>(c, Refinement::branch_avoidance) && !released_once<X>(c) && ticks_since_red_beside < prm.branch_memory_ticks;
         const bool jaws_open = p.gripper.aperture >= prm.gripper_ready_aperture;  // still opening after a miss: wait
         if (out.o3 > 0.5f && grasping_requirements_met(p, prm) && !branch && jaws_open) {
             c.command.gripper = GripperCommand::close;

@@ -65,7 +65,8 @@ struct Wait {
             }
         }
         if constexpr (X::refinements.has(Refinement::branch_release)) {
-            if (uses<X>(c, Refinement::branch_release) && lets_go(c, p)) {
+            if (uses<X>(c, Refinement::branch_release) && !released_once<X>(c) && lets_go(c, p)) {
+                c.memory.assembly.released_branch = true;
                 hsm::transit<SelfAssemble<X>>(ctl);
                 return;
             }
