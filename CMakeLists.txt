@@ -14,6 +14,7 @@ option(SWARMBOT_BUILD_MOCK "Build the kinematic mock backend" ON)
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SwarmbotWarnings)
+include(SwarmbotUnity)  # swarmbot_unity_build(): unity builds of test targets
 
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_CXX_STANDARD 20)

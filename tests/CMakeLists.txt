@@ -9,11 +9,16 @@ include(Catch)
 add_library(swarmbot_catch_main OBJECT catch_main.cpp)
 target_link_libraries(swarmbot_catch_main PUBLIC Catch2::Catch2)
 
-# swarmbot_catch_test(<name> LABEL <label> SOURCES <src>... [LIBS <lib>...])
+# swarmbot_catch_test(<name> [UNITY] LABEL <label> SOURCES <src>... [LIBS <lib>...])
 # A Catch2 test binary; every TEST_CASE becomes a CTest test carrying <label>.
+# UNITY: the sources are compiled as a unity build (cmake/SwarmbotUnity.cmake); each must wrap its
+# body in a namespace of its own.
 function(swarmbot_catch_test name)
-  cmake_parse_arguments(arg "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(arg "UNITY" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
+  if(arg_UNITY)
+    swarmbot_unity_build(${name})
+  endif()
   target_link_libraries(${name} PRIVATE swarmbot_catch_main swarmbot::core ${arg_LIBS})
   swarmbot_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")

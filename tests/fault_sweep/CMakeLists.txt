@@ -11,7 +11,7 @@ set(fs_exe_define "FAULT_SWEEP_EXE=\"$<TARGET_FILE:fault_sweep>\"")
 # The child-process helpers of hill_crossing's tests.
 set(fs_test_includes ${CMAKE_CURRENT_SOURCE_DIR}/../hill_crossing)
 
-swarmbot_catch_test(test_fault_sweep_unit LABEL unit
+swarmbot_catch_test(test_fault_sweep_unit UNITY LABEL unit
   SOURCES test_invariants.cpp test_design.cpp test_cli.cpp LIBS fault_sweep_lib)
 target_compile_definitions(test_fault_sweep_unit PRIVATE ${fs_exe_define})
 target_include_directories(test_fault_sweep_unit PRIVATE ${fs_test_includes})

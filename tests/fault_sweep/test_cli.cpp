@@ -14,6 +14,9 @@
 #include "sweep.hpp"
 #include "usage_error.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace fault_sweep_test_cli {
+
 using namespace swarmbot::fault_sweep;
 
 namespace {
@@ -111,3 +114,5 @@ TEST_CASE("fault_sweep cli: each bad argument exits 2 with one line naming it, a
     for (const auto& [args, named] : cases) hc_test::check_usage_error(exe, "fault_sweep", args, named);
     CHECK(dir.entries().empty());
 }
+
+}  // namespace fault_sweep_test_cli

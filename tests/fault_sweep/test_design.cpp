@@ -10,6 +10,9 @@
 #include "sweep.hpp"
 #include "swarmbot/experiment/scenario_flags.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace fault_sweep_test_design {
+
 using namespace swarmbot;
 using namespace swarmbot::fault_sweep;
 
@@ -137,3 +140,5 @@ TEST_CASE("soak: random scenarios stay in the documented ranges, make valid worl
     // Another seed draws other scenarios.
     CHECK_FALSE(soak_trial(8, 0).scenario == soak_trial(7, 0).scenario);
 }
+
+}  // namespace fault_sweep_test_design

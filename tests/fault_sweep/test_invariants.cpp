@@ -11,6 +11,9 @@
 
 #include "invariants.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace fault_sweep_test_invariants {
+
 using namespace swarmbot;
 using namespace swarmbot::fault_sweep;
 
@@ -215,3 +218,5 @@ TEST_CASE("invariants: a refused world is a violation in the sweep and a counted
     late.observe(world, d.tick());
     CHECK(late.finish(refused).unended_trials == 1);
 }
+
+}  // namespace fault_sweep_test_invariants

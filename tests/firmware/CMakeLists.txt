@@ -22,6 +22,7 @@ endfunction()
 
 file(GLOB unit_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/unit/*.cpp")
 swarmbot_firmware_test(test_core_noexcept noexcept ${unit_sources})
+swarmbot_unity_build(test_core_noexcept)
 target_include_directories(test_core_noexcept PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
 
 swarmbot_firmware_test(test_no_alloc noalloc test_no_alloc.cpp)

@@ -7,7 +7,7 @@ endif()
 
 set(hc_exe_define "HILL_CROSSING_EXE=\"$<TARGET_FILE:hill_crossing>\"")
 
-swarmbot_catch_test(test_hill_crossing_cli LABEL unit
+swarmbot_catch_test(test_hill_crossing_cli UNITY LABEL unit
   SOURCES test_cli.cpp test_fsm.cpp test_outputs.cpp test_svg_layout.cpp test_replay_page.cpp test_merge.cpp test_streaming.cpp
   LIBS hill_crossing_lib)
 target_compile_definitions(test_hill_crossing_cli PRIVATE ${hc_exe_define})

@@ -10,6 +10,9 @@
 #include "cli.hpp"
 #include "process.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace hill_crossing_test_cli {
+
 using namespace swarmbot::hill_crossing;
 namespace ex = swarmbot::experiment;
 
@@ -315,3 +318,5 @@ TEST_CASE("an accepted value is not rejected: the range bounds themselves parse"
         CHECK(parse_cli(args).ok());
     }
 }
+
+}  // namespace hill_crossing_test_cli

@@ -12,6 +12,9 @@
 #include "swarmbot/hsm/diagram.hpp"
 #include "swarmbot/strategies.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace hill_crossing_test_fsm {
+
 using namespace swarmbot::hill_crossing;
 namespace ex = swarmbot::experiment;
 
@@ -128,3 +131,5 @@ TEST_CASE("print-fsm mermaid output is a well-formed stateDiagram-v2 with every 
         CHECK(edges == f.edges);
     }
 }
+
+}  // namespace hill_crossing_test_fsm

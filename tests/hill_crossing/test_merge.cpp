@@ -9,6 +9,9 @@
 #include "merge_helpers.hpp"
 #include "trial_checks.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace hill_crossing_test_merge {
+
 using namespace swarmbot::hill_crossing;
 using namespace hc_test;
 
@@ -219,3 +222,5 @@ TEST_CASE("a trial's outcome checks pass every record a real trial produces") {
         CHECK_FALSE(trial_record_problem(trial_to_json(r), back).has_value());
     }
 }
+
+}  // namespace hill_crossing_test_merge

@@ -13,6 +13,9 @@
 #include "summary_table.hpp"
 #include "svg_report.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace hill_crossing_test_outputs {
+
 using namespace swarmbot::hill_crossing;
 using namespace hc_test;
 namespace ex = swarmbot::experiment;
@@ -192,3 +195,5 @@ TEST_CASE("the summary table has a row per cell with success rate and median and
     CHECK(t.find("33%      [6.1, 79.2]") != std::string::npos);  // Wilson's 95% interval of 1 in 3
     CHECK(t.find("11.2 [11.2, 11.2]") != std::string::npos);
 }
+
+}  // namespace hill_crossing_test_outputs

@@ -11,6 +11,9 @@
 #include "replay_html.hpp"
 #include "svg_text.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace hill_crossing_test_replay_page {
+
 using namespace swarmbot::hill_crossing;
 namespace ex = swarmbot::experiment;
 
@@ -71,3 +74,5 @@ TEST_CASE("replay: the canvas draws only indices, inside the bodies, and the sta
         CHECK(f > 0.5);  // and still legible: over half the radius
     }
 }
+
+}  // namespace hill_crossing_test_replay_page

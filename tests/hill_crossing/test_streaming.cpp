@@ -9,6 +9,9 @@
 #include "summary_tally.hpp"
 #include "trial_list.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace hill_crossing_test_streaming {
+
 using namespace swarmbot::hill_crossing;
 using namespace hc_test;
 
@@ -86,3 +89,5 @@ TEST_CASE("a run's config names the build: swarmbot's version and the commit it 
     const bool hex = commit.size() >= 40 && commit.find_first_not_of("0123456789abcdef") >= 40;
     CHECK((commit == "unknown" || (hex && (commit.size() == 40 || commit.substr(40) == "-dirty"))));
 }
+
+}  // namespace hill_crossing_test_streaming

@@ -15,6 +15,9 @@
 #include "svg_report.hpp"
 #include "svg_text.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace hill_crossing_test_svg_layout {
+
 using namespace swarmbot::hill_crossing;
 using namespace hc_test;
 
@@ -173,3 +176,5 @@ TEST_CASE("SVG: one Wilson 95% whisker per bar, at the bounds of that cell's cou
     for (auto p = svg.find("class=\"bar\""); p != std::string::npos; p = svg.find("class=\"bar\"", p + 1)) ++bars;
     CHECK(bars == 8);
 }
+
+}  // namespace hill_crossing_test_svg_layout

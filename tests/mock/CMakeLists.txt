@@ -1,12 +1,12 @@
 # SPDX-License-Identifier: MIT
 # Tests of the kinematic mock backend (swarmbot::hal_mock).
-swarmbot_catch_test(test_mock_unit LABEL unit
+swarmbot_catch_test(test_mock_unit UNITY LABEL unit
   SOURCES test_validation.cpp test_terrain.cpp test_placement.cpp test_kinematics.cpp
           test_gripper.cpp test_sensors.cpp test_mock_hal.cpp test_swarmbot.cpp test_spatial_grid.cpp
           test_camera_reference.cpp test_camera_kernels.cpp
   LIBS swarmbot::hal_mock)
 swarmbot_catch_test(test_mock_allocation LABEL unit SOURCES test_no_allocation.cpp LIBS swarmbot::hal_mock)
-swarmbot_catch_test(test_mock_integration LABEL integration
+swarmbot_catch_test(test_mock_integration UNITY LABEL integration
   SOURCES test_toppling.cpp test_collisions.cpp test_determinism.cpp
   LIBS swarmbot::hal_mock)
 

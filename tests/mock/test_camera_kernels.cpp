@@ -13,6 +13,9 @@
 #include "swarmbot/hal/mock/camera_kernels.hpp"
 #include "swarmbot/random.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_camera_kernels {
+
 using namespace swarmbot;
 using namespace swarmbot::mock;
 
@@ -153,3 +156,5 @@ TEST_CASE("camera kernels: the rank counts are those of a direct count", "[mock]
         }
     }
 }
+
+}  // namespace mock_test_camera_kernels

@@ -14,6 +14,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_camera_reference {
+
 using namespace mock_test;
 
 namespace {
@@ -151,3 +154,5 @@ TEST_CASE("camera: equals a direct evaluation of its specification, bit for bit"
     CHECK(capped > 100);
     CHECK(hidden > 1000);
 }
+
+}  // namespace mock_test_camera_reference

@@ -4,6 +4,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_collisions {
+
 using namespace mock_test;
 
 TEST_CASE("10,000 ticks of driving into each other and the walls: no overlap beyond 1 mm", "[mock][collisions]") {
@@ -87,3 +90,5 @@ TEST_CASE("a push is shared in inverse proportion to the bodies' masses", "[mock
     CHECK(w.robot(2).x - (1.0 + 2.0 * r - 0.03) == Approx(0.015).margin(0.001));
     CHECK(1.0 - w.robot(0).x == Approx(0.015).margin(0.001));
 }
+
+}  // namespace mock_test_collisions

@@ -4,6 +4,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_determinism {
+
 using namespace mock_test;
 
 namespace {
@@ -56,3 +59,5 @@ TEST_CASE("faults are seeded too: same seed, same run", "[mock][determinism][fau
 TEST_CASE("the hash covers every tick", "[mock][determinism]") {
     CHECK(run(42, false, 10) != run(42, false, 11));
 }
+
+}  // namespace mock_test_determinism

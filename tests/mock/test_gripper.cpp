@@ -4,6 +4,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_gripper {
+
 using namespace mock_test;
 
 namespace {
@@ -279,3 +282,5 @@ TEST_CASE("slow jaws: open lets go at once and the jaws then take time to open, 
     drive(w, 0, 0, 0, 0, GripperCommand::close);
     CHECK(steps_to_grip(w, 30) == 3);
 }
+
+}  // namespace mock_test_gripper

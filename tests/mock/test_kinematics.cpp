@@ -4,6 +4,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_kinematics {
+
 using namespace mock_test;
 
 TEST_CASE("equal track speeds drive straight along the tracks' heading", "[mock][kinematics]") {
@@ -95,3 +98,5 @@ TEST_CASE("a frozen robot does not move whatever it is told", "[mock][kinematics
     CHECK(w.robot(1).frozen);
     CHECK(read(w, 1).left_track_speed == 0.0f);
 }
+
+}  // namespace mock_test_kinematics

@@ -5,6 +5,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_mock_hal {
+
 using namespace mock_test;
 
 static_assert(swarmbot::SBotHAL<swarmbot::mock::MockHAL>);
@@ -89,3 +92,5 @@ TEST_CASE("in_target_zone and all_in_target_zone follow the light", "[mock][hal]
     CHECK(w.all_in_target_zone());
     CHECK(w.in_target_zone_count() == 2);
 }
+
+}  // namespace mock_test_mock_hal

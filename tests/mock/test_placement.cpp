@@ -4,6 +4,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_placement {
+
 using namespace mock_test;
 
 TEST_CASE("robots start in the start zone, apart, with random headings", "[mock][placement]") {
@@ -58,3 +61,5 @@ TEST_CASE("place_robots = false parks robots apart for set_pose", "[mock][placem
     CHECK(w.set_pose(99, 1.0, 1.0, 0.0, 0.0).failed());     // no such robot
     CHECK(w.set_pose(3, std::nan(""), 1.0, 0.0, 0.0).failed());
 }
+
+}  // namespace mock_test_placement

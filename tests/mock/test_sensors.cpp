@@ -4,6 +4,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_sensors {
+
 using namespace mock_test;
 
 namespace {
@@ -211,3 +214,5 @@ TEST_CASE("accelerometer noise tilts the reading, seeded", "[mock][accelerometer
     }
     CHECK(spread > 0.01);
 }
+
+}  // namespace mock_test_sensors

@@ -7,6 +7,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_spatial_grid {
+
 using namespace mock_test;
 
 namespace {
@@ -77,3 +80,5 @@ TEST_CASE("grid queries visit the 3 x 3 cells' items in cell then index order", 
     SECTION("three radix digits") { run(250.0, 0.1, 50); }
     SECTION("one cell") { run(1.0, 5.0, 20); }
 }
+
+}  // namespace mock_test_spatial_grid

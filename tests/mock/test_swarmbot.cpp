@@ -5,6 +5,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_swarmbot {
+
 using namespace mock_test;
 
 namespace {
@@ -130,3 +133,5 @@ TEST_CASE("1,000 ticks of arbitrary commands keep every pairwise distance to 1e-
     CHECK(worst < 1e-6);
     CHECK(w.robot(0).swarmbot_size == 5);
 }
+
+}  // namespace mock_test_swarmbot

@@ -4,6 +4,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_terrain {
+
 using namespace mock_test;
 
 namespace {
@@ -72,3 +75,5 @@ TEST_CASE("footprint gradient averages the ground under a body", "[mock][terrain
     CHECK(t.footprint_gradient({foot, 1.0}, 0.058).x == Approx(0.5 * std::tan(deg_to_rad(30.0))));
     CHECK(t.footprint_gradient({foot - 0.06, 1.0}, 0.058).x == 0.0);
 }
+
+}  // namespace mock_test_terrain

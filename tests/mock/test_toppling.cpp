@@ -4,6 +4,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_toppling {
+
 using namespace mock_test;
 
 namespace {
@@ -196,3 +199,5 @@ TEST_CASE("a line along the slope direction is slowed by the slope without being
     CHECK(turned < deg_to_rad(1.0));
     CHECK(w.robot(2).x > 2.0);  // crossed
 }
+
+}  // namespace mock_test_toppling

@@ -7,6 +7,9 @@
 
 #include "support.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace mock_test_validation {
+
 using namespace mock_test;
 
 namespace {
@@ -114,3 +117,5 @@ TEST_CASE("a big world for 3000 robots at 4 per m^2 is constructible", "[mock][v
     REQUIRE(r.ok());
     CHECK(r.world().robot_count() == 3000);
 }
+
+}  // namespace mock_test_validation

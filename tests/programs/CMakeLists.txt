@@ -5,7 +5,7 @@ if(NOT TARGET swarmbot_programs)
   return()
 endif()
 
-swarmbot_catch_test(test_programs LABEL unit
+swarmbot_catch_test(test_programs UNITY LABEL unit
   SOURCES test_atomic_output.cpp test_flag_table.cpp test_ordered_runs.cpp test_output_target.cpp test_standard_output.cpp LIBS swarmbot_programs)
 # The scratch-directory and child-process helpers of hill_crossing's tests.
 target_include_directories(test_programs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../hill_crossing)
@@ -14,7 +14,7 @@ target_include_directories(test_programs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../
 # runs of each program as child processes).
 if(TARGET hill_crossing AND TARGET fault_sweep AND TARGET evolve_self_assembly)
   find_package(nlohmann_json 3 REQUIRED)
-  swarmbot_catch_test(test_file_cases LABEL integration SOURCES test_file_cases.cpp test_budget.cpp LIBS nlohmann_json::nlohmann_json)
+  swarmbot_catch_test(test_file_cases UNITY LABEL integration SOURCES test_file_cases.cpp test_budget.cpp LIBS nlohmann_json::nlohmann_json)
   target_include_directories(test_file_cases PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../hill_crossing)
   target_compile_definitions(test_file_cases PRIVATE "HILL_CROSSING_EXE=\"$<TARGET_FILE:hill_crossing>\""
     "FAULT_SWEEP_EXE=\"$<TARGET_FILE:fault_sweep>\"" "EVOLVE_EXE=\"$<TARGET_FILE:evolve_self_assembly>\"")

@@ -15,6 +15,9 @@
 #include "file_cases.hpp"
 #include "temporary_file.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace programs_test_atomic_output {
+
 using namespace swarmbot::programs;
 using hc_test::read_text;
 using hc_test::ScratchDir;
@@ -213,3 +216,5 @@ TEST_CASE("atomic output: a program stopped by SIGTERM while writing leaves no t
     CHECK(read_text(d.file("out")) == "old");
     CHECK(d.entries() == std::vector<std::string>{"out"});
 }
+
+}  // namespace programs_test_atomic_output

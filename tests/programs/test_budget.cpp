@@ -8,6 +8,9 @@
 
 #include "file_cases.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace programs_test_budget {
+
 using hc_test::read_text;
 using hc_test::ScratchDir;
 using programs_test::write_text;
@@ -109,3 +112,5 @@ TEST_CASE("budget: --yes starts a run beyond it at once") {
         CHECK(d.entries().empty());
     }
 }
+
+}  // namespace programs_test_budget

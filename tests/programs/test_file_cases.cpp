@@ -16,6 +16,9 @@
 
 #include "file_cases.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace programs_test_file_cases {
+
 using hc_test::read_text;
 using hc_test::ScratchDir;
 using programs_test::is_kind;
@@ -202,3 +205,5 @@ TEST_CASE("file cases: evolve_self_assembly refuses an empty --output instead of
     const Program& evolve = programs().back();
     check_refused(evolve, hc_test::run(evolve.exe, with_output(evolve, "")), "empty path");
 }
+
+}  // namespace programs_test_file_cases

@@ -10,6 +10,9 @@
 #include "output_target.hpp"
 #include "printable.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace programs_test_flag_table {
+
 using namespace swarmbot::programs;
 
 namespace {
@@ -167,3 +170,5 @@ TEST_CASE("flag table: --help has a usage line, one line per flag (metavar, help
     CHECK(h.find("Exit status: 0, or 2 on a bad command line.") != std::string::npos);
     for (const Flag& f : demo().flags) CHECK(h.find(f.accepts.text) != std::string::npos);
 }
+
+}  // namespace programs_test_flag_table

@@ -11,6 +11,9 @@
 
 #include "ordered_runs.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace programs_test_ordered_runs {
+
 using swarmbot::programs::run_in_order;
 
 TEST_CASE("ordered runs: results come in index order, and no task starts more than the window ahead") {
@@ -63,3 +66,5 @@ TEST_CASE("ordered runs: a sink that says stop stops new tasks, and a task's exc
     // Nothing to do: no thread, no call.
     CHECK(run_in_order<int>(0, 4, [](std::size_t) { return 0; }, [](std::size_t, int&&) { return true; }) == 0);
 }
+
+}  // namespace programs_test_ordered_runs

@@ -10,6 +10,9 @@
 #include "file_cases.hpp"
 #include "output_target.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace programs_test_output_target {
+
 using swarmbot::programs::output_target_problem;
 using hc_test::ScratchDir;
 
@@ -81,3 +84,5 @@ TEST_CASE("output target: a read-only file or directory is refused (not for root
     REQUIRE(::mkdir(d.file("rodir").c_str(), 0555) == 0);
     CHECK(problem(d.file("rodir/x")).find("cannot create files in") != std::string::npos);
 }
+
+}  // namespace programs_test_output_target

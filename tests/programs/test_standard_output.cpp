@@ -11,6 +11,9 @@
 #include "process.hpp"
 #include "standard_output.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace programs_test_standard_output {
+
 namespace {
 
 // Status of a child that prints `bytes` to stdout (redirected to `target`) and returns
@@ -45,3 +48,5 @@ TEST_CASE("standard output: /dev/full makes the status a failure with one line n
     CHECK(child_status("/dev/null", 100000, d.file("err")) == 0);
     CHECK(hc_test::read_text(d.file("err")).empty());
 }
+
+}  // namespace programs_test_standard_output

@@ -7,7 +7,7 @@ target_include_directories(can_tool PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 swarmbot_warnings(can_tool)
 set_target_properties(can_tool PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests/bin")
 
-swarmbot_catch_test(test_socketcan LABEL unit
+swarmbot_catch_test(test_socketcan UNITY LABEL unit
   SOURCES test_codec.cpp test_can_error.cpp test_snapshot_assembler.cpp test_socketcan_hal.cpp test_resolution.cpp test_e2e.cpp
           test_state_report.cpp test_messages.cpp test_camera_list.cpp
   LIBS swarmbot::hal_socketcan swarmbot::hal_mock)

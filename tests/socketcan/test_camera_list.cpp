@@ -12,6 +12,9 @@
 #include "swarmbot/hal/socketcan/codec.hpp"
 #include "swarmbot/random.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_camera_list {
+
 using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
@@ -162,3 +165,5 @@ TEST_CASE("camera list: unlit blobs are not sent and at most max_blobs are", "[c
     CHECK(std::abs(wrap_angle(r.blobs[0].bearing - c.blobs[1].bearing)) <= blob_bearing_factor / 2 + 1e-5);  // blob 0 was skipped
     CHECK(std::abs(wrap_angle(r.blobs[4].bearing - c.blobs[6].bearing)) <= blob_bearing_factor / 2 + 1e-5);  // and blob 5
 }
+
+}  // namespace socketcan_test_camera_list

@@ -6,6 +6,9 @@
 
 #include "swarmbot/hal/socketcan/can_socket.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_can_error {
+
 using namespace swarmbot::socketcan;
 
 TEST_CASE("each error class decodes to its kind", "[can_error]") {
@@ -88,3 +91,5 @@ TEST_CASE("ENOBUFS is retried a bounded number of times", "[can_error]") {
     next = 0;
     CHECK(send_with_retry(try_send, wait, 3, 1).ok());
 }
+
+}  // namespace socketcan_test_can_error

@@ -10,6 +10,9 @@
 #include "swarmbot/hal/socketcan/snapshot_assembler.hpp"
 #include "test_data.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_codec {
+
 using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
@@ -187,3 +190,5 @@ TEST_CASE("bus load from the table matches the frames the codec actually produce
     // in the worst case.
     CHECK(load.bits_worst_mac == (board_count + 1) * 3 * 10);
 }
+
+}  // namespace socketcan_test_codec

@@ -16,6 +16,9 @@
 #include "swarmbot/hal/socketcan/codec.hpp"
 #include "test_data.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_e2e {
+
 using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
@@ -215,3 +218,5 @@ TEST_CASE("the search for verifying copies tries every subset of up to four slot
     CHECK(find_verifying_swap(0xFu, [&](unsigned swap) { return swap == 0x6u ? (taken = swap, true) : false; }));
     CHECK(taken == 0x6u);
 }
+
+}  // namespace socketcan_test_e2e

@@ -11,6 +11,9 @@
 #include "swarmbot/random.hpp"
 #include "test_data.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_messages {
+
 using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
@@ -285,3 +288,5 @@ TEST_CASE("CAMERA_BLOB round trip: blob A and blob B, each colour, bearing and d
     encode_blob(f, 0, random_blob());
     CHECK(decode_blob_colour(f, 1) == Colour::off);
 }
+
+}  // namespace socketcan_test_messages

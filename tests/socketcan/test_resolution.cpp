@@ -16,6 +16,9 @@
 #include "swarmbot/signal_resolution.hpp"
 #include "test_data.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_resolution {
+
 using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
@@ -174,3 +177,5 @@ TEST_CASE("resolution: MockHAL at the boards' resolution reads and commands what
         world.step();
     }
 }
+
+}  // namespace socketcan_test_resolution

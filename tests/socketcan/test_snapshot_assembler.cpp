@@ -11,6 +11,9 @@
 #include "swarmbot/hal/socketcan/snapshot_assembler.hpp"
 #include "test_data.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_snapshot_assembler {
+
 using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
@@ -485,3 +488,5 @@ TEST_CASE("every frame fed is counted exactly once: accepted, malformed or rejec
     CHECK(a.malformed()[Malformed::bad_crc] > 0);
     CHECK(a.rejected()[TickReject::repeated] > 0);
 }
+
+}  // namespace socketcan_test_snapshot_assembler

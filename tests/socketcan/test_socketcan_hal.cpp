@@ -5,6 +5,9 @@
 
 #include "swarmbot/hal/socketcan/socketcan_hal.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_socketcan_hal {
+
 using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
@@ -37,3 +40,5 @@ TEST_CASE("an over-long interface name is refused", "[socketcan_hal]") {
     CHECK(sock.receive(f, 0).kind == RxKind::failure);
     CHECK(sock.send(f).kind == CanErrorKind::interface_down);
 }
+
+}  // namespace socketcan_test_socketcan_hal

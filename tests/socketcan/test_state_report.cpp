@@ -11,6 +11,9 @@
 #include "swarmbot/hal/socketcan/state_report.hpp"
 #include "swarmbot/strategies.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace socketcan_test_state_report {
+
 using namespace swarmbot;
 using namespace swarmbot::socketcan;
 
@@ -110,3 +113,5 @@ TEST_CASE("HOST_STATUS carries the report at bits 19-23 and 30-31, the other sig
     for (const Frame& f : encode_commands(ActuatorCommands::safe(), 2, HostState::active)) e.feed(f);
     CHECK(e.last_message().report == HostReport{});
 }
+
+}  // namespace socketcan_test_state_report

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-swarmbot_catch_test(test_core LABEL unit SOURCES test_hal.cpp test_proximity.cpp test_random.cpp test_hsm.cpp test_hsm_edit.cpp test_hsm_observer.cpp test_hsm_paths.cpp test_states_basic.cpp test_behaviours.cpp test_states_coordination.cpp test_strategies.cpp test_study_states.cpp test_controller.cpp test_perception.cpp test_units.cpp)
+swarmbot_catch_test(test_core UNITY LABEL unit SOURCES test_hal.cpp test_proximity.cpp test_random.cpp test_hsm.cpp test_hsm_edit.cpp test_hsm_observer.cpp test_hsm_paths.cpp test_states_basic.cpp test_behaviours.cpp test_states_coordination.cpp test_strategies.cpp test_study_states.cpp test_controller.cpp test_perception.cpp test_units.cpp)
 
 # Compile-time guarantees: these sources must fail to compile, with the engine's message.
 foreach(case IN ITEMS undeclared_target undeclared_edge)

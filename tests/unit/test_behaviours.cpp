@@ -6,6 +6,9 @@
 
 #include "swarmbot/behaviours.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_behaviours {
+
 using namespace swarmbot;
 using behaviours::TrackSteering;
 
@@ -63,3 +66,5 @@ TEST_CASE("TrackSteering: while holding the tracks still turn towards the goal")
     CHECK(s.cmd.left_track_speed == 0.0f);
     CHECK(s.cmd.right_track_speed == 0.0f);
 }
+
+}  // namespace unit_test_behaviours

@@ -9,6 +9,9 @@
 #include "swarmbot/controller.hpp"
 #include "swarmbot/hsm/observer.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_controller {
+
 using namespace swarmbot;
 
 namespace {
@@ -167,3 +170,5 @@ TEST_CASE("Controller: the accelerometer's noise is estimated every tick where a
     CHECK(run(strategies::study::Coordination{}) == 0.0f);
     CHECK(run(strategies::Basic{}) == 0.0f);
 }
+
+}  // namespace unit_test_controller

@@ -3,6 +3,9 @@
 
 #include "swarmbot/hal.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_hal {
+
 namespace {
 // A minimal HAL written outside the library: proves the concept is implementable by users.
 class StubHal {
@@ -74,3 +77,5 @@ TEST_CASE("sensor and LED geometry: 15 sensors 24 degrees apart, 8 LEDs 45 degre
     CHECK(s.age_of(swarmbot::Device::camera) == 0.3f);
     CHECK(std::string(swarmbot::device_name(swarmbot::Device::imu)) == "imu");
 }
+
+}  // namespace unit_test_hal

@@ -10,6 +10,9 @@
 #include "swarmbot/hsm/machine.hpp"
 #include "swarmbot/hsm/recorder.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_hsm {
+
 namespace hsm = swarmbot::hsm;
 
 namespace {
@@ -351,3 +354,5 @@ TEST_CASE("hsm: a state's path names its ancestors, and a short buffer is cut bu
     m.active_path(buf, sizeof buf);
     CHECK(std::string(buf) == "Running / Braking");
 }
+
+}  // namespace unit_test_hsm

@@ -8,6 +8,9 @@
 #include "swarmbot/hsm/edit.hpp"
 #include "swarmbot/hsm/machine.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_hsm_edit {
+
 namespace hsm = swarmbot::hsm;
 
 namespace {
@@ -119,3 +122,5 @@ TEST_CASE("a state that replaces another receives the transitions, queries and s
     for (const hsm::Edge& e : hsm::edges<M>()) a_to_new |= e.from == M::id_of<A> && e.to == M::id_of<NewB>;
     CHECK(a_to_new);
 }
+
+}  // namespace unit_test_hsm_edit

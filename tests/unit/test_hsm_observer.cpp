@@ -12,6 +12,9 @@
 #include "swarmbot/hsm/recorder.hpp"
 #include "swarmbot/strategies.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_hsm_observer {
+
 namespace hsm = swarmbot::hsm;
 
 namespace {
@@ -166,3 +169,5 @@ TEST_CASE("hsm observer: a callback observer forwards each transition to a funct
     m.update(c);
     CHECK(seen == std::vector<hsm::StateId>{M<>::id_of<A>, M<>::id_of<B1>});
 }
+
+}  // namespace unit_test_hsm_observer

@@ -13,6 +13,9 @@
 
 #include "swarmbot/hsm/machine.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_hsm_paths {
+
 namespace hsm = swarmbot::hsm;
 
 namespace {
@@ -276,3 +279,5 @@ TEST_CASE("hsm paths: start and the fault escape enter and leave along the docum
         CHECK(static_cast<int>(run.m.active()) == leaf);
     }
 }
+
+}  // namespace unit_test_hsm_paths

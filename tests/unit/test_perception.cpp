@@ -8,6 +8,9 @@
 #include "swarmbot/perception.hpp"
 #include "swarmbot/random.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_perception {
+
 using namespace swarmbot;
 
 namespace {
@@ -349,3 +352,5 @@ TEST_CASE("accelerometer noise: a lone s-bot's danger test reads the mean of the
         CHECK(n.danger_readings(prm) == 1);
     }
 }
+
+}  // namespace unit_test_perception

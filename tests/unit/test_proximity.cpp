@@ -5,6 +5,9 @@
 
 #include "swarmbot/proximity.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_proximity {
+
 using namespace swarmbot;
 
 TEST_CASE("proximity calibration passes through IRIDIA's points") {
@@ -29,3 +32,5 @@ TEST_CASE("proximity calibration is monotonic and inverts") {
     CHECK(proximity_normalised(60000) == 1.0f);
     CHECK(proximity_distance_from_raw(0) == proximity_range);
 }
+
+}  // namespace unit_test_proximity

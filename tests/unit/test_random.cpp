@@ -5,6 +5,9 @@
 
 #include "swarmbot/random.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_random {
+
 using swarmbot::Random;
 
 TEST_CASE("Random: same seed, same stream, and different seeds differ") {
@@ -51,3 +54,5 @@ TEST_CASE("Random: normal has zero mean and unit variance") {
     CHECK(s / n == Approx(0.0).margin(0.02));
     CHECK(s2 / n == Approx(1.0).margin(0.03));
 }
+
+}  // namespace unit_test_random

@@ -7,6 +7,9 @@
 
 #include "state_harness.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_states_basic {
+
 using namespace swarmbot;
 using swarmbot::testing::StateHarness;
 using swarmbot::testing::see;
@@ -718,3 +721,5 @@ TEST_CASE("Independent Phototaxis, basic: one reading beyond the danger threshol
     h.step();
     CHECK(h.in<AntiPhototaxis<B>>());
 }
+
+}  // namespace unit_test_states_basic

@@ -6,6 +6,9 @@
 
 #include "state_harness.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_states_coordination {
+
 using namespace swarmbot;
 using swarmbot::testing::StateHarness;
 using swarmbot::testing::see;
@@ -778,3 +781,5 @@ TEST_CASE("Anti Phototaxis under accelerometer noise: on flat ground single read
     CHECK(h.command.left_track_speed == Approx(-h.command.right_track_speed));
     CHECK(h.command.left_track_speed != 0.0f);
 }
+
+}  // namespace unit_test_states_coordination

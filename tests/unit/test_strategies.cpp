@@ -10,6 +10,9 @@
 #include "swarmbot/hsm/diagram.hpp"
 #include "swarmbot/strategies.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_strategies {
+
 using namespace swarmbot;
 
 namespace {
@@ -188,3 +191,5 @@ TEST_CASE("strategies: the lead's and the follower's Rotate share a leaf name bu
     CHECK(std::string(lead).find("Lead s-bot / Rotate") != std::string::npos);
     CHECK(std::string(follower).find("Follower s-bot / Rotate") != std::string::npos);
 }
+
+}  // namespace unit_test_strategies

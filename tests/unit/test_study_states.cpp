@@ -5,6 +5,9 @@
 
 #include "state_harness.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_study_states {
+
 using namespace swarmbot;
 using swarmbot::testing::light_ahead;
 using swarmbot::testing::obstacle_at;
@@ -179,3 +182,5 @@ TEST_CASE("study Self Assemble: no way out but a grip, and the perceptron drives
     CHECK(r.command.left_track_speed == Approx(-r.command.right_track_speed));
     CHECK(r.command.left_track_speed != Approx(h.command.left_track_speed));
 }
+
+}  // namespace unit_test_study_states

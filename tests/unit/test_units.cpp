@@ -10,6 +10,9 @@
 #include "swarmbot/random.hpp"
 #include "swarmbot/units.hpp"
 
+// One namespace per test file: helpers stay distinct in a unity build.
+namespace unit_test_units {
+
 using namespace swarmbot;
 
 namespace {
@@ -155,3 +158,5 @@ TEST_CASE("round_half_away is std::llround: ties, near-ties and random values in
         CHECK(llround_inline(x) == std::llround(x));
     CHECK(round_half_away(8388607.5f) == std::llround(8388607.5f));
 }
+
+}  // namespace unit_test_units

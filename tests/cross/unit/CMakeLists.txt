@@ -21,6 +21,10 @@ file(GLOB unit_sources CONFIGURE_DEPENDS "${SWARMBOT_SOURCE_DIR}/tests/unit/*.cp
 add_executable(test_core_arm "${SWARMBOT_SOURCE_DIR}/tests/catch_main.cpp" ${unit_sources})
 target_link_libraries(test_core_arm PRIVATE swarmbot::core Catch2::Catch2)
 swarmbot_warnings(test_core_arm)
+swarmbot_unity_build(test_core_arm)
+# The Catch2 main defines CATCH_CONFIG_MAIN: its own translation unit.
+set_source_files_properties("${SWARMBOT_SOURCE_DIR}/tests/catch_main.cpp"
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # Test discovery runs the binary at build time, through CMAKE_CROSSCOMPILING_EMULATOR.
 catch_discover_tests(test_core_arm TEST_PREFIX "arm:" EXTRA_ARGS --warn NoTests)
 
